@@ -6,7 +6,7 @@ modal analysis and stability criteria, iso-damping maps, design rules and design
 
 from .bearing import CoefficientTable, FrequencyTable, JournalBearing
 from .design import Design, load_design
-from .errors import ConvergenceError, InputError
+from .errors import ConvergenceError, InputError, JournalContact
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry, Groove, Lobe
 from .fluids import Gas, Oil
@@ -32,7 +32,7 @@ from .stability import (ModalAnalysis, Mode, RigidRotorThreshold, RigidSupportCr
 __version__ = "0.1.0"
 
 __all__ = [
-    "ConvergenceError", "InputError", "FilmCoefficients",
+    "ConvergenceError", "InputError", "JournalContact", "FilmCoefficients",
     "DimensionlessGroups", "RotorBearingSystem", "bush_block", "film_block",
     "flexible_support_model", "rigid_support_model", "rotor_block", "support_block",
     "ModalAnalysis", "Mode", "RigidRotorThreshold", "RigidSupportCriterion",

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["InputError", "ConvergenceError", "positive"]
+__all__ = ["InputError", "ConvergenceError", "JournalContact", "positive"]
 
 
 class InputError(ValueError):
@@ -40,6 +40,34 @@ class ConvergenceError(RuntimeError):
         self.residual = residual
         self.iterations = iterations
         self.last_iterate = last_iterate
+
+
+class JournalContact(RuntimeError):
+    """A journal came closer to its bore than the contact limit during a time integration.
+
+    Not a failure of the method: the rotor's motion is outside what a full fluid film
+    carries, and the run stops there.
+
+    Parameters
+    ----------
+    time : float
+        Time of the step [s].
+    node : int
+        Bearing node (from 0).
+    film_thickness : float
+        Minimum film thickness at that step [m].
+    limit : float
+        Contact limit [m].
+    """
+
+    def __init__(self, time: float, node: int, film_thickness: float, limit: float) -> None:
+        super().__init__(f"the journal at node {node} touches its bore at t = {time:.6g} s: "
+                         f"minimum film thickness {film_thickness * 1e6:.3g} um, below the "
+                         f"contact limit of {limit * 1e6:.3g} um.")
+        self.time = time
+        self.node = node
+        self.film_thickness = film_thickness
+        self.limit = limit
 
 
 def positive(name: str, value: Any, unit: str = "") -> float:

@@ -116,7 +116,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from .bearing import JournalBearing
-from .errors import ConvergenceError, InputError
+from .errors import ConvergenceError, InputError, JournalContact
 from .errors import positive as _positive
 from .fe import FERotor, LinearBearing, _node
 from .film.coefficients import FilmCoefficients
@@ -127,11 +127,12 @@ from .film.incompressible import (
     _one_blas_thread,
     coefficients_at,
     equilibrium,
+    minimum_film_thickness,
 )
 from .progress import progress
 from .spectrum import FullSpectrum, Orbit
 
-__all__ = ["TRANSIENT_GRID", "FilmSupport", "LinearSupport", "NewmarkHistory",
+__all__ = ["CONTACT_LIMIT", "TRANSIENT_GRID", "FilmSupport", "LinearSupport", "NewmarkHistory",
            "StaticEquilibrium", "TransientModel", "TransientResult", "Unbalance",
            "frequency_error", "newmark"]
 
@@ -143,6 +144,13 @@ __all__ = ["TRANSIENT_GRID", "FilmSupport", "LinearSupport", "NewmarkHistory",
 #: preload 0.25) and 3.5 % (three-lobe, 0.8) of the one on 192 x 12
 #: (benchmarks/bench_transient.py --accuracy).
 TRANSIENT_GRID = (48, 6)
+
+CONTACT_LIMIT = 0.01
+"""Default contact limit: a run stops when a journal's minimum film thickness falls below
+this fraction of its bearing's clearance c [-] (0.9 um for the seed's 90 um, the order of
+the combined roughness of ground journals and bored bearings)."""
+
+_STARTS = ("rest", "harmonic")
 
 
 def frequency_error(omega_dt) -> np.ndarray:
@@ -173,6 +181,9 @@ class FilmSupport:
         Bearing node (the journal's translations are the node's x and y).
     problem : ReynoldsProblem
         The film at the shaft speed (its grid sets cost and accuracy).
+    contact_limit : float, optional
+        Film thickness [m] below which the journal touches the bore (:meth:`check`);
+        CONTACT_LIMIT times the clearance by default.
 
     Notes
     -----
@@ -181,10 +192,13 @@ class FilmSupport:
     solved state (perturbation on its cavitated set, the derivative Newton needs).
     """
 
-    def __init__(self, node: int, problem: ReynoldsProblem) -> None:
+    def __init__(self, node: int, problem: ReynoldsProblem,
+                 contact_limit: float | None = None) -> None:
         self.node = int(node)
         self.problem = problem
+        self.geometry = problem.geometry
         self.clearance = problem.geometry.clearance
+        self.contact_limit = _contact_limit(self.geometry, contact_limit)
         self.solves = 0
         self._active: np.ndarray | None = None
         self._state = None
@@ -208,6 +222,10 @@ class FilmSupport:
         """(K, C) [N/m, N s/m] at the last state of :meth:`force`."""
         return self._state.perturbation(boundary=False)
 
+    def check(self, u: np.ndarray, t: float) -> None:
+        """Raise :class:`JournalContact` if the film at u [m] is thinner than the limit."""
+        _check_contact(self, u, t)
+
 
 class LinearSupport:
     """Linear film f = f0 - K (u - u0) - C u' at a node.
@@ -222,11 +240,20 @@ class LinearSupport:
         Force f0 at u = u0 and rest [N].
     position0 : array_like (2,)
         Position u0 [m].
+    geometry : BearingGeometry, optional
+        The bore of the film the coefficients linearise, for :meth:`check`; None (fixed
+        coefficients) checks nothing.
+    contact_limit : float, optional
+        As for :class:`FilmSupport`.
     """
 
     def __init__(self, node: int, stiffness, damping, force0=(0.0, 0.0),
-                 position0=(0.0, 0.0)) -> None:
+                 position0=(0.0, 0.0), geometry: BearingGeometry | None = None,
+                 contact_limit: float | None = None) -> None:
         self.node = int(node)
+        self.geometry = geometry
+        self.contact_limit = (None if geometry is None
+                              else _contact_limit(geometry, contact_limit))
         self.K = np.asarray(stiffness, dtype=float)
         self.C = np.asarray(damping, dtype=float)
         self.f0 = np.asarray(force0, dtype=float)
@@ -240,6 +267,25 @@ class LinearSupport:
     def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) [N/m, N s/m]."""
         return self.K, self.C
+
+    def check(self, u: np.ndarray, t: float) -> None:
+        """As :meth:`FilmSupport.check`: the linearised journal in its bore."""
+        if self.geometry is not None:
+            _check_contact(self, u, t)
+
+
+def _contact_limit(geometry: BearingGeometry, limit: float | None) -> float:
+    if limit is None:
+        return CONTACT_LIMIT * geometry.clearance
+    return _positive("contact limit", limit, "m")
+
+
+def _check_contact(support, u: np.ndarray, t: float) -> None:
+    """JournalContact when the minimum film thickness at u is below the support's limit."""
+    c = support.geometry.clearance
+    h = c * minimum_film_thickness(support.geometry, u[0] / c, u[1] / c)
+    if h < support.contact_limit:
+        raise JournalContact(t, support.node, h, support.contact_limit)
 
 
 # ----------------------------------------------------------------------------- Newmark
@@ -310,6 +356,12 @@ def _blocks(supports) -> tuple[np.ndarray, np.ndarray]:
     return Kf, Cf
 
 
+def _check_all(supports, u: np.ndarray, t: float) -> None:
+    """Contact check of every support at stacked displacements u [m] (JournalContact)."""
+    for k, s in enumerate(supports):
+        s.check(u[2 * k:2 * k + 2], t)
+
+
 def _forces(supports, u: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Forces of all supports at displacements u [m] and velocities v [m/s] (stacked)."""
     return np.concatenate([s.force(u[2 * k:2 * k + 2], v[2 * k:2 * k + 2])
@@ -361,6 +413,7 @@ def _newton(step: _Step, supports, u_lin, u_n, v_n, lin: _Linearisation, tol: fl
         try:
             u, f = _evaluate(supports, u, good, u_n, v_n, dt)
         except (InputError, ConvergenceError) as exc:
+            _check_all(supports, u, t)            # a journal pushed into its bore
             raise ConvergenceError(f"Newmark-Newton step at t = {t:.6g} s: no film solution "
                                    f"near the iterate ({exc})", res, it, u) from exc
         R = u - u_lin - F @ f
@@ -410,8 +463,9 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
         t [s] -> external force (n,) [N, N m].
     supports : sequence
         Objects with ``node`` (their force acts on coordinates 4 node and 4 node + 1),
-        ``force(u, v)`` [N] and ``jacobian()`` -> (K, C) at the last evaluated state:
-        :class:`FilmSupport`, :class:`LinearSupport`.
+        ``force(u, v)`` [N], ``jacobian()`` -> (K, C) at the last evaluated state and
+        ``check(u, t)`` (raises JournalContact): :class:`FilmSupport`,
+        :class:`LinearSupport`.
     q0, v0 : array_like (n,)
         Initial displacements and velocities.
     dt : float
@@ -435,6 +489,8 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
     ------
     ConvergenceError
         When a step's Newton iteration does not reach ``tol``.
+    JournalContact
+        When a support's journal comes closer to its bore than its contact limit.
     """
     M = _matrix("mass matrix", mass)
     n = M.shape[0]
@@ -457,6 +513,7 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
         step = _Step(M, D, K, dt, dofs)
         f = _forces(supports, q[dofs], v[dofs]) if supports else np.zeros(0)
         lin = _Linearisation(f, *_blocks(supports), np.zeros_like(f))
+        _check_all(supports, q[dofs], 0.0)
         a = np.linalg.solve(M, load(0.0) - D @ v - K @ q + _scatter(f, dofs, n))
         out_q, out_v = np.empty((steps + 1, rec.size)), np.empty((steps + 1, rec.size))
         out_f = np.empty((steps + 1, len(supports), 2))
@@ -472,6 +529,7 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
                 f = lin.f
                 res_max = max(res_max, res)
             q_new = q_lin + step.X @ f
+            _check_all(supports, q_new[dofs], t)
             a_new = 4.0 / dt**2 * (q_new - q) - 4.0 / dt * v - a
             v = 2.0 / dt * (q_new - q) - v
             err[k] = dt**2 / 12.0 * np.abs(a_new - a)[rec].max()
@@ -724,9 +782,10 @@ class TransientModel:
         return self.rotor.harmonic_response(self.unbalance_force, self.speed,
                                             bearings=self.linear_bearings())
 
-    def supports(self, linear: bool = False) -> list:
+    def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
         """Fresh supports of the bearings: FilmSupport (oil, nonlinear) or LinearSupport
-        (linear option, FilmCoefficients)."""
+        (linear option, FilmCoefficients), an oil film's with its bore and contact limit
+        [m] (CONTACT_LIMIT times its clearance by default)."""
         out = []
         eq = self.equilibrium() if linear else None
         for j, b in self.bearings.items():
@@ -734,10 +793,39 @@ class TransientModel:
                 out.append(LinearSupport(j, b.K, b.C))
             elif linear:
                 f = eq.films[j]
-                out.append(LinearSupport(j, f.K, f.C, eq.force[j], eq.position[j]))
+                out.append(LinearSupport(j, f.K, f.C, eq.force[j], eq.position[j],
+                                         b.geometry, contact_limit))
             else:
-                out.append(FilmSupport(j, self.problems[j]))
+                out.append(FilmSupport(j, self.problems[j], contact_limit))
         return out
+
+    def harmonic_start(self, steps_per_revolution: int) -> tuple[np.ndarray, np.ndarray]:
+        """Displacement from the equilibrium and velocity at t = 0 on the steady unbalance
+        orbit of the discrete linear model.
+
+        Average acceleration with dt = 2 pi / (Omega N) has the periodic solution
+        q_n = Re(X e^{i Omega t_n}) with v_n = Re(i w~ X), w~ = Omega (1 + delta(Omega dt))
+        (module docstring), where X is the response of the linear model to the unbalance
+        at the warped frequency w~ (the gyroscopic matrix at Omega). Started there, the
+        linear run is periodic from its first step.
+
+        Parameters
+        ----------
+        steps_per_revolution : int
+            N [-].
+
+        Returns
+        -------
+        (ndarray (n_dof,), ndarray (n_dof,))
+            Re X [m, rad] and Re(i w~ X) [m/s, rad/s].
+        """
+        n = _count("steps per revolution", steps_per_revolution, 4)
+        if not self.unbalance:
+            return np.zeros(self.rotor.n_dof), np.zeros(self.rotor.n_dof)
+        warped = self.speed * (1.0 + float(frequency_error(2 * np.pi / n)))
+        X = self.rotor.harmonic_response(self.unbalance_force, self.speed, warped,
+                                         bearings=self.linear_bearings()).ravel()
+        return X.real, (1j * warped * X).real
 
     def step_error(self, steps_per_revolution: int) -> float:
         """Relative error of the linear model's steady unbalance orbit due to the step.
@@ -797,8 +885,10 @@ class TransientModel:
     def simulate(self, duration: float, *, linear: bool = False,
                  steps_per_revolution: int | None = None, max_harmonic: int = 3,
                  frequency_tolerance: float = 0.01, orbit_tolerance: float = 0.01,
-                 tol: float | None = None, max_iterations: int = 20) -> TransientResult:
-        """Integrate from rest in the static equilibrium.
+                 tol: float | None = None, max_iterations: int = 20,
+                 start: str = "rest", contact_limit: float | None = None
+                 ) -> TransientResult:
+        """Integrate from the static equilibrium, at rest or on the linear steady orbit.
 
         Parameters
         ----------
@@ -821,6 +911,11 @@ class TransientModel:
             smallest oil-film clearance (1e-9 m without oil films).
         max_iterations : int
             Newton iterations per step.
+        start : {"rest", "harmonic"}
+            Initial state: at rest in the static equilibrium, or the static equilibrium
+            plus the discrete steady unbalance orbit of the linear model
+            (:meth:`harmonic_start`), on which the linear run is periodic from the first
+            step and from which the nonlinear one settles in a few revolutions.
 
         Returns
         -------
@@ -829,9 +924,13 @@ class TransientModel:
         Raises
         ------
         InputError
-            For a step too large for the highest frequency of interest.
+            For a step too large for the highest frequency of interest, or an unknown
+            ``start``.
         ConvergenceError
             When a Newton step does not converge (the message gives the time).
+        JournalContact
+            When a journal touches its bore (the time, the node and the minimum film
+            thickness), the linear model's too.
         """
         duration = _positive("duration", duration, "s")
         h = _count("max_harmonic", max_harmonic, 1)
@@ -840,9 +939,15 @@ class TransientModel:
         n_rev = self._steps(steps_per_revolution, h, tol_f, tol_o)
         steps = n_rev * int(np.ceil(duration * self.speed / (2 * np.pi) - 1e-9))
         dt = 2 * np.pi / (self.speed * n_rev)
+        if start not in _STARTS:
+            raise InputError(f"start must be one of {', '.join(map(repr, _STARTS))}, got "
+                             f"{start!r}.")
         eq = self.equilibrium()
         q0, v0 = eq.deflection.ravel(), np.zeros(self.rotor.n_dof)
-        supports = self.supports(linear)
+        if start == "harmonic":
+            dq, v0 = self.harmonic_start(n_rev)
+            q0 = q0 + dq
+        supports = self.supports(linear, contact_limit)
         record = np.array([4 * j + k for j in range(self.rotor.n_nodes) for k in (0, 1)])
         M, D, K = self.matrices
         kind = "linear" if linear else "nonlinear"
@@ -857,7 +962,7 @@ class TransientModel:
                                self.step_error(n_rev), hist.time,
                                hist.q.reshape(steps + 1, -1, 2), hist.forces,
                                hist.iterations, hist.residual, hist.local_error,
-                               sum(s.solves for s in supports), hist.elapsed)
+                               sum(s.solves for s in supports), hist.elapsed, start)
 
 
 def _steps_needed(harmonic: int, tol: float) -> int:
@@ -973,6 +1078,8 @@ class TransientResult:
         Reynolds solves, all bearings.
     elapsed : float
         Wall time of the integration [s].
+    start : str
+        Initial state, "rest" or "harmonic" (:meth:`TransientModel.simulate`).
     """
 
     model: TransientModel
@@ -989,6 +1096,7 @@ class TransientResult:
     local_error: np.ndarray
     film_solves: int
     elapsed: float
+    start: str = "rest"
     _boundaries: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -1058,7 +1166,7 @@ class TransientResult:
                "steps_per_revolution": self.steps_per_revolution,
                "duration": float(self.time[-1]), "steps": int(its.size),
                "max_harmonic": self.max_harmonic, "frequency_error": self.frequency_error,
-               "step_error": self.step_error,
+               "step_error": self.step_error, "start": self.start,
                "newton_mean": float(its.mean()), "newton_max": int(its.max(initial=0)),
                "film_solves": self.film_solves, "residual": self.residual,
                "local_error_max": float(self.local_error.max()), "elapsed": self.elapsed,

@@ -20,7 +20,10 @@ from stabkit.examples import viana2022
 from stabkit.fe import Disk, FERotor
 from stabkit.film.incompressible import equilibrium
 from stabkit.spectrum import plot_comparison
+from stabkit.errors import JournalContact
+from stabkit.film.incompressible import minimum_film_thickness
 from stabkit.transient import (
+    CONTACT_LIMIT,
     LinearSupport,
     TransientModel,
     Unbalance,
@@ -120,6 +123,9 @@ class Wall:
         r = 0 if self.soft else (self.u / self.a) ** 2
         return np.diag(self.k * (1 + r) / (1 - r) ** 2 * np.ones(2)), np.zeros((2, 2))
 
+    def check(self, u, t):
+        pass
+
 
 def test_newton_steps_back_from_where_the_film_cannot_be_solved():
     """A sudden load that the linearised support would carry only three times beyond the
@@ -161,6 +167,27 @@ def test_linear_unbalance_orbit_equals_frequency_response():
     assert max(errors) < 0.01
     assert max(errors) == pytest.approx(result.step_error, rel=0.3)
     assert result.iterations.max() == 1                    # the linear step is exact
+
+
+def test_harmonic_start_is_periodic_from_the_first_step():
+    """Started on the discrete steady orbit (TransientModel.harmonic_start), the linear run
+    repeats itself revolution after revolution to round-off, and its orbit is the frequency
+    response at the warped frequency (exact for average acceleration); an unknown start is
+    an input error."""
+    model = short_model()
+    n = 56
+    result = model.simulate(3 * 2 * np.pi / model.speed, linear=True,
+                            steps_per_revolution=n, start="harmonic")
+    z = result.displacement[:, :, 0] + 1j * result.displacement[:, :, 1]
+    size = np.abs(z - z.mean(axis=0)).max()
+    assert np.abs(z[n:2 * n] - z[:n]).max() < 1e-9 * size
+    assert np.abs(z[2 * n:3 * n] - z[:n]).max() < 1e-9 * size
+    assert result.to_dict()["start"] == "harmonic"
+    rest = model.simulate(3 * 2 * np.pi / model.speed, linear=True, steps_per_revolution=n)
+    zr = rest.displacement[:, :, 0] + 1j * rest.displacement[:, :, 1]
+    assert np.abs(zr[n:2 * n] - zr[:n]).max() > 1e-3 * size      # from rest it is not
+    with pytest.raises(InputError, match="start must be one of 'rest', 'harmonic'"):
+        model.simulate(0.1, start="steady")
 
 
 def test_halving_the_step_changes_the_paper_orbit_by_less_than_1_percent():
@@ -291,6 +318,42 @@ def test_bad_models_are_input_errors(change, match):
     args.update(change)
     with pytest.raises(InputError, match=match):
         TransientModel(**args)
+
+
+def test_a_journal_that_touches_its_bore_stops_the_run_with_time_and_film_thickness():
+    """An unbalance of 20 kg mm on the short rotor throws the journals to 7 % of the
+    clearance from their bores within the first revolutions: with a contact limit of 10 %
+    of the clearance (9 um) the run stops at the step where the minimum film thickness
+    falls below it, with the time, the node and the thickness. The linear model stops too
+    (its journals leave the bores), and a limit of 1 um lets the run go on. By default the
+    limit is CONTACT_LIMIT (1 %) of the clearance."""
+    c = 90e-6
+    model = short_model(unbalance=2e-2)
+    with pytest.raises(JournalContact) as info:
+        model.simulate(0.06, steps_per_revolution=60, contact_limit=0.1 * c)
+    err = info.value
+    assert 0 < err.time < 0.06 and err.node in (0, 6)
+    assert err.film_thickness < err.limit == pytest.approx(0.1 * c)
+    assert err.film_thickness > 0.05 * c                  # the step where it crossed
+    assert f"t = {err.time:.6g} s" in str(err) and "minimum film thickness" in str(err)
+    with pytest.raises(JournalContact) as lin:
+        model.simulate(0.06, linear=True, steps_per_revolution=60, contact_limit=0.1 * c)
+    assert lin.value.film_thickness < 0.1 * c
+    result = model.simulate(0.06, steps_per_revolution=60, contact_limit=1e-6)
+    assert result.revolutions == 3
+    assert [s.contact_limit for s in model.supports()] == [CONTACT_LIMIT * c] * 2
+    with pytest.raises(InputError, match="contact limit"):
+        model.simulate(0.1, contact_limit=-1.0)
+
+
+def test_minimum_film_thickness_of_lobed_bores():
+    """h_min/c: 1 - m for the centred lobed journal, 1 - e for a plain bore, 0 on the
+    contact outline."""
+    geo = viana2022.bearing("elliptical", 0.25).geometry
+    assert minimum_film_thickness(geo, 0.0, 0.0) == pytest.approx(0.75, abs=1e-6)
+    plain = BearingGeometry.plain(0.02, 0.031, 90e-6)
+    assert minimum_film_thickness(plain, 0.3, -0.4) == pytest.approx(0.5, abs=1e-5)
+    assert minimum_film_thickness(geo, 0.0, -0.75) == pytest.approx(0.0, abs=1e-6)
 
 
 def test_bad_simulation_arguments():

@@ -52,7 +52,7 @@ from ..errors import ConvergenceError, InputError
 from .geometry import BearingGeometry
 from .mesh import Mesh, build_mesh
 
-__all__ = ["FilmSolution", "solve_film", "ReynoldsProblem"]
+__all__ = ["FilmSolution", "solve_film", "ReynoldsProblem", "minimum_film_thickness"]
 
 
 class FilmForce:
@@ -968,6 +968,14 @@ def _contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
     with np.errstate(divide="ignore"):
         r = np.where(proj > 0, base / np.where(proj > 0, proj, 1.0), np.inf)
     return float(r.min())
+
+
+def minimum_film_thickness(geometry: BearingGeometry, e_x: float, e_y: float) -> float:
+    """Smallest film thickness over the lobes, h_min/c, of the journal at eccentricity
+    ratios (e_x, e_y) [-], on 1441 angles (0.25 deg); negative where the journal would be
+    inside the bore."""
+    th, base = _bore_profile(geometry)
+    return float((base - e_x * np.cos(th) - e_y * np.sin(th)).min())
 
 
 @functools.lru_cache(maxsize=64)
