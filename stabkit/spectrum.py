@@ -353,7 +353,7 @@ class Orbit:
 
 
 def plot_comparison(orbits: Mapping[str, Orbit], clearance: bool = False,
-                    max_order: float = 4.0):
+                    max_order: float = 4.0, axes=None):
     """Orbits overlaid and their full spectra side by side (e.g. linear and nonlinear), in
     the manner of Viana et al. (2022), Figs. 5-12.
 
@@ -365,6 +365,9 @@ def plot_comparison(orbits: Mapping[str, Orbit], clearance: bool = False,
         Draw the bore boundary of the first orbit that has one.
     max_order : float
         Largest |order| in the spectra.
+    axes : sequence of matplotlib.axes.Axes, optional
+        The orbit panel and one spectrum panel per orbit, e.g. a row of a larger figure;
+        a new figure by default.
 
     Returns
     -------
@@ -376,8 +379,12 @@ def plot_comparison(orbits: Mapping[str, Orbit], clearance: bool = False,
     if not orbits:
         raise InputError("plot_comparison needs at least one orbit.")
     n = len(orbits)
-    fig, axes = plt.subplots(1, n + 1, figsize=(4.6 + 3.6 * n, 4.0),
-                             constrained_layout=True)
+    if axes is None:
+        _, axes = plt.subplots(1, n + 1, figsize=(4.6 + 3.6 * n, 4.0),
+                               constrained_layout=True)
+    elif len(axes) != n + 1:
+        raise InputError(f"plot_comparison needs {n + 1} axes for {n} orbits, got "
+                         f"{len(axes)}.")
     drawn = False
     spectra = []
     for k, (label, orbit) in enumerate(orbits.items()):
@@ -390,7 +397,7 @@ def plot_comparison(orbits: Mapping[str, Orbit], clearance: bool = False,
     for ax, s in zip(axes[1:], spectra, strict=True):
         s.plot(ax, max_order=max_order)
         ax.set_ylim(0, top)
-    return fig
+    return axes[0].figure
 
 
 def _relabel(orbit: Orbit, label: str) -> Orbit:

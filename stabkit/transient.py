@@ -198,7 +198,8 @@ class FilmSupport:
         self.problem = problem
         self.geometry = problem.geometry
         self.clearance = problem.geometry.clearance
-        self.contact_limit = _contact_limit(self.geometry, contact_limit)
+        self.contact_limit = (CONTACT_LIMIT * self.clearance if contact_limit is None
+                              else _positive("contact limit", contact_limit, "m"))
         self.solves = 0
         self._active: np.ndarray | None = None
         self._state = None
@@ -223,8 +224,12 @@ class FilmSupport:
         return self._state.perturbation(boundary=False)
 
     def check(self, u: np.ndarray, t: float) -> None:
-        """Raise :class:`JournalContact` if the film at u [m] is thinner than the limit."""
-        _check_contact(self, u, t)
+        """Raise :class:`JournalContact` if the film at u [m] (time t [s]) is thinner
+        than the contact limit."""
+        c = self.clearance
+        h = c * minimum_film_thickness(self.geometry, u[0] / c, u[1] / c)
+        if h < self.contact_limit:
+            raise JournalContact(t, self.node, h, self.contact_limit)
 
 
 class LinearSupport:
@@ -240,20 +245,11 @@ class LinearSupport:
         Force f0 at u = u0 and rest [N].
     position0 : array_like (2,)
         Position u0 [m].
-    geometry : BearingGeometry, optional
-        The bore of the film the coefficients linearise, for :meth:`check`; None (fixed
-        coefficients) checks nothing.
-    contact_limit : float, optional
-        As for :class:`FilmSupport`.
     """
 
     def __init__(self, node: int, stiffness, damping, force0=(0.0, 0.0),
-                 position0=(0.0, 0.0), geometry: BearingGeometry | None = None,
-                 contact_limit: float | None = None) -> None:
+                 position0=(0.0, 0.0)) -> None:
         self.node = int(node)
-        self.geometry = geometry
-        self.contact_limit = (None if geometry is None
-                              else _contact_limit(geometry, contact_limit))
         self.K = np.asarray(stiffness, dtype=float)
         self.C = np.asarray(damping, dtype=float)
         self.f0 = np.asarray(force0, dtype=float)
@@ -269,23 +265,8 @@ class LinearSupport:
         return self.K, self.C
 
     def check(self, u: np.ndarray, t: float) -> None:
-        """As :meth:`FilmSupport.check`: the linearised journal in its bore."""
-        if self.geometry is not None:
-            _check_contact(self, u, t)
-
-
-def _contact_limit(geometry: BearingGeometry, limit: float | None) -> float:
-    if limit is None:
-        return CONTACT_LIMIT * geometry.clearance
-    return _positive("contact limit", limit, "m")
-
-
-def _check_contact(support, u: np.ndarray, t: float) -> None:
-    """JournalContact when the minimum film thickness at u is below the support's limit."""
-    c = support.geometry.clearance
-    h = c * minimum_film_thickness(support.geometry, u[0] / c, u[1] / c)
-    if h < support.contact_limit:
-        raise JournalContact(t, support.node, h, support.contact_limit)
+        """Nothing to check: a linear film has no bore (its orbit may leave it, which
+        :func:`stabkit.nonlinear_check.check_speed` reports)."""
 
 
 # ----------------------------------------------------------------------------- Newmark
@@ -511,9 +492,9 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
     t0 = _time.perf_counter()
     with _one_blas_thread():
         step = _Step(M, D, K, dt, dofs)
+        _check_all(supports, q[dofs], 0.0)
         f = _forces(supports, q[dofs], v[dofs]) if supports else np.zeros(0)
         lin = _Linearisation(f, *_blocks(supports), np.zeros_like(f))
-        _check_all(supports, q[dofs], 0.0)
         a = np.linalg.solve(M, load(0.0) - D @ v - K @ q + _scatter(f, dofs, n))
         out_q, out_v = np.empty((steps + 1, rec.size)), np.empty((steps + 1, rec.size))
         out_f = np.empty((steps + 1, len(supports), 2))
@@ -784,8 +765,8 @@ class TransientModel:
 
     def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
         """Fresh supports of the bearings: FilmSupport (oil, nonlinear) or LinearSupport
-        (linear option, FilmCoefficients), an oil film's with its bore and contact limit
-        [m] (CONTACT_LIMIT times its clearance by default)."""
+        (linear option, FilmCoefficients), a FilmSupport with its contact limit [m]
+        (CONTACT_LIMIT times its clearance by default)."""
         out = []
         eq = self.equilibrium() if linear else None
         for j, b in self.bearings.items():
@@ -793,8 +774,7 @@ class TransientModel:
                 out.append(LinearSupport(j, b.K, b.C))
             elif linear:
                 f = eq.films[j]
-                out.append(LinearSupport(j, f.K, f.C, eq.force[j], eq.position[j],
-                                         b.geometry, contact_limit))
+                out.append(LinearSupport(j, f.K, f.C, eq.force[j], eq.position[j]))
             else:
                 out.append(FilmSupport(j, self.problems[j], contact_limit))
         return out
@@ -929,8 +909,8 @@ class TransientModel:
         ConvergenceError
             When a Newton step does not converge (the message gives the time).
         JournalContact
-            When a journal touches its bore (the time, the node and the minimum film
-            thickness), the linear model's too.
+            When a journal of the nonlinear model touches its bore (the time, the node
+            and the minimum film thickness); the linear model has no bore and goes on.
         """
         duration = _positive("duration", duration, "s")
         h = _count("max_harmonic", max_harmonic, 1)

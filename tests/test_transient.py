@@ -324,8 +324,8 @@ def test_a_journal_that_touches_its_bore_stops_the_run_with_time_and_film_thickn
     """An unbalance of 20 kg mm on the short rotor throws the journals to 7 % of the
     clearance from their bores within the first revolutions: with a contact limit of 10 %
     of the clearance (9 um) the run stops at the step where the minimum film thickness
-    falls below it, with the time, the node and the thickness. The linear model stops too
-    (its journals leave the bores), and a limit of 1 um lets the run go on. By default the
+    falls below it, with the time, the node and the thickness. The linear model goes on,
+    and a limit of 1 um lets the nonlinear run go on too. By default the
     limit is CONTACT_LIMIT (1 %) of the clearance."""
     c = 90e-6
     model = short_model(unbalance=2e-2)
@@ -336,9 +336,8 @@ def test_a_journal_that_touches_its_bore_stops_the_run_with_time_and_film_thickn
     assert err.film_thickness < err.limit == pytest.approx(0.1 * c)
     assert err.film_thickness > 0.05 * c                  # the step where it crossed
     assert f"t = {err.time:.6g} s" in str(err) and "minimum film thickness" in str(err)
-    with pytest.raises(JournalContact) as lin:
-        model.simulate(0.06, linear=True, steps_per_revolution=60, contact_limit=0.1 * c)
-    assert lin.value.film_thickness < 0.1 * c
+    lin = model.simulate(0.06, linear=True, steps_per_revolution=60, contact_limit=0.1 * c)
+    assert lin.revolutions == 3                            # a linear film has no bore
     result = model.simulate(0.06, steps_per_revolution=60, contact_limit=1e-6)
     assert result.revolutions == 3
     assert [s.contact_limit for s in model.supports()] == [CONTACT_LIMIT * c] * 2
@@ -354,6 +353,8 @@ def test_minimum_film_thickness_of_lobed_bores():
     plain = BearingGeometry.plain(0.02, 0.031, 90e-6)
     assert minimum_film_thickness(plain, 0.3, -0.4) == pytest.approx(0.5, abs=1e-5)
     assert minimum_film_thickness(geo, 0.0, -0.75) == pytest.approx(0.0, abs=1e-6)
+    np.testing.assert_allclose(minimum_film_thickness(plain, [0.3, 0.0], [-0.4, 0.9]),
+                               [0.5, 0.1], atol=1e-5)
 
 
 def test_bad_simulation_arguments():

@@ -970,12 +970,27 @@ def _contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
     return float(r.min())
 
 
-def minimum_film_thickness(geometry: BearingGeometry, e_x: float, e_y: float) -> float:
+def minimum_film_thickness(geometry: BearingGeometry, e_x, e_y):
     """Smallest film thickness over the lobes, h_min/c, of the journal at eccentricity
     ratios (e_x, e_y) [-], on 1441 angles (0.25 deg); negative where the journal would be
-    inside the bore."""
+    inside the bore.
+
+    Parameters
+    ----------
+    geometry : BearingGeometry
+        The bore.
+    e_x, e_y : float or array_like
+        Eccentricity ratios [-] (arrays of one shape: one journal position each).
+
+    Returns
+    -------
+    float or ndarray
+        h_min/c [-], of the shape of e_x.
+    """
     th, base = _bore_profile(geometry)
-    return float((base - e_x * np.cos(th) - e_y * np.sin(th)).min())
+    ex, ey = np.asarray(e_x, dtype=float), np.asarray(e_y, dtype=float)
+    h = (base - ex[..., None] * np.cos(th) - ey[..., None] * np.sin(th)).min(axis=-1)
+    return float(h) if h.ndim == 0 else h
 
 
 @functools.lru_cache(maxsize=64)
