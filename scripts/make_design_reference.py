@@ -14,14 +14,16 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from stabkit.design import (BEARING_TYPES, INTEGER_PAIR, PAIR, QUANTITY_KINDS,  # noqa: E402
-                            SCALAR, SCHEMA, SECTIONS, SEVERITIES, Field, Section)
+from stabkit.design import (BEARING_TYPES, INTEGER_PAIR, LIST, PAIR,  # noqa: E402
+                            QUANTITY_KINDS, SCALAR, SCHEMA, SECTIONS, SEVERITIES, Field,
+                            Section)
 from stabkit.units import quote  # noqa: E402
 
 EXAMPLES = [(ROOT / "stabkit" / "examples" / name, title) for name, title in (
     ("spindle.toml", "Complete example: a gas bearing, its film solved"),
     ("oil_two_axial_groove.toml", "Complete example: an oil bearing under load"),
     ("spindle_film_given.toml", "Complete example: film coefficients given"),
+    ("viana2022.toml", "Complete example: a flexible rotor with a nonlinear check"),
 )]
 
 
@@ -67,6 +69,8 @@ def _need(field: Field) -> str:
                  else f"; not for {_names(others)}{suffix}")
     if field.with_section and not field.required:
         text += f"; only with [{field.with_section}]"
+    if field.not_with:
+        text += f"; not with [{field.not_with[0]}]"
     return text + form
 
 
@@ -95,6 +99,8 @@ def _kind(field: Field) -> str:
         text = f"[low, high] of {text}s"
     elif field.shape == INTEGER_PAIR:
         text = "[a, b] of integers"
+    elif field.shape == LIST:
+        text = f"[a, b, ...], each {_article(text)}"
     elif field.shape != SCALAR:
         text = f"{text}, {field.shape}"
     example = f", e.g. {_code(quote(field.example))}" if field.example is not None else ""
@@ -108,8 +114,8 @@ def _range(field: Field) -> str:
     text = field.range_text()
     if field.shape == PAIR:
         return f"each {text}, low < high"
-    if field.shape == INTEGER_PAIR:
-        return f"each {text}"
+    if field.shape in (INTEGER_PAIR, LIST) and text:
+        return f"each {text}" + (", at least one" if field.shape == LIST else "")
     if text and field.shape != SCALAR:
         return f"{text} (direct entries)"
     if text:
@@ -147,9 +153,16 @@ def _heading(section: Section) -> str:
         need = f"required, or [{section.alternative}] instead"
     elif section.required_with:
         need = f"required with [{section.required_with}]"
+    elif section.only_with:
+        need = f"optional, only with [{section.only_with[0]}]"
     else:
         need = "optional"
-    return f"## [{section.name}] ({need})"
+    return f"## {section.heading} ({need})"
+
+
+def _article(text: str) -> str:
+    """'a length [m in SI]', 'an integer'."""
+    return f"{'an' if text[:1] in 'aeiou' else 'a'} {text}"
 
 
 def reference() -> str:
@@ -185,6 +198,14 @@ def reference() -> str:
         "`operating.speed` (required with a gas), with the journal centred when "
         "`operating.load` is left out, or at the static equilibrium under it when it is "
         "given. Keys of an oil and of a gas may not be mixed in `[lubricant]`.",
+        "",
+        "The rotor is either a point mass in `[rotor]` or a flexible rotor in `[shaft]`: a "
+        "shaft of Timoshenko elements (`stabkit.fe.FERotor`) with rigid disks, one "
+        "`[[disk]]` entry each, on two equal `[bearing]` at `shaft.bearing_nodes` (nodes "
+        "numbered from 1). Its oil film is solved under the mean bearing load, half the "
+        "rotor's weight and disk forces, which the point-mass analyses use with half its "
+        "mass; a `[nonlinear_check]` integrates the whole rotor in time on the nonlinear "
+        "films (`Design.transient_model`), each bearing under its own reaction.",
         "",
     ]
     for section in SECTIONS:

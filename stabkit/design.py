@@ -15,6 +15,12 @@ The film coefficients of a bearing are either given in ``[film]`` or computed: a
 taken at ``operating.whirl_ratio`` times the speed, with the journal centred or, when
 ``operating.load`` is given, at the static equilibrium under it.
 
+The rotor is either a point mass in ``[rotor]`` or a flexible (finite-element) rotor in
+``[shaft]`` with its ``[[disk]]`` entries: a :class:`~stabkit.fe.FERotor` on two equal
+``[bearing]`` at ``shaft.bearing_nodes``, whose oil film is solved under the mean bearing
+load (half the rotor's static force) for the point-mass analyses, and which
+:meth:`Design.transient_model` integrates in time for the ``[nonlinear_check]``.
+
 Every mistake is answered with one :class:`~stabkit.errors.InputError` whose message is a
 single sentence naming the field as ``section.key``.
 """
@@ -27,7 +33,7 @@ import numbers
 import os
 import tomllib
 from collections.abc import Callable
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -36,15 +42,17 @@ import numpy as np
 from . import units as _units
 from .bearing import DEFAULT_GRID, JournalBearing
 from .errors import ConvergenceError, InputError
+from .fe import Disk, FERotor, Material, Shaft
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .film.incompressible import Equilibrium
 from .fluids import ISO_VG_GRADES, Gas, Oil
+from .transient import TRANSIENT_GRID, TransientModel, Unbalance
 from .units import KINDS, Kind, format_quantity, parse_quantity, quote
 
-__all__ = ["Design", "Field", "Section", "SECTIONS", "SCHEMA", "RULE_NAMES", "LIMIT_NAMES", "SEVERITIES",
-           "BEARING_TYPES", "GASES", "LUBRICANT_MEDIA", "QUANTITY_KINDS", "load_design",
-           "parse_design"]
+__all__ = ["Design", "Field", "NonlinearCheckSettings", "Section", "SECTIONS", "SCHEMA",
+           "RULE_NAMES", "LIMIT_NAMES", "SEVERITIES", "BEARING_TYPES", "GASES",
+           "LUBRICANT_MEDIA", "QUANTITY_KINDS", "load_design", "parse_design"]
 
 #: Keys of [rules] that set limits (the rest set severities).
 LIMIT_NAMES = ("bush_mass_ratio_max", "support_stiffness_ratio_max",
@@ -58,14 +66,17 @@ SEVERITIES = ("fail", "advice", "off")
 """Severities a design rule can be given."""
 
 SCALAR, MATRIX, SCALAR_OR_MATRIX, PAIR = "scalar", "2x2 table", "scalar or 2x2 table", "pair"
-INTEGER_PAIR = "pair of integers"
+INTEGER_PAIR, LIST = "pair of integers", "list of values"
 """Shapes of a field's value."""
 
 QUANTITY_KINDS: dict[str, Kind] = {
     **KINDS, "force": Kind((1, 1, -2, 0), "a force", "N", "5 kN"),
+    "rate": Kind((0, 0, -1, 0), "a rate", "1/s", "2 1/s"),
+    "unbalance": Kind((1, 1, 0, 0), "an unbalance (mass times radius)", "kg m", "111 g mm"),
 }
-"""Quantity kinds of design-file fields: :data:`stabkit.units.KINDS` and "force" (which
-belongs in ``stabkit.units`` and is kept here until it moves there)."""
+"""Quantity kinds of design-file fields: :data:`stabkit.units.KINDS`, "force", "rate" (of
+mass-proportional damping, 1/s) and "unbalance" (kg m), which belong in ``stabkit.units``
+and are kept here until they move there."""
 
 BEARING_TYPES: dict[str, str] = {
     "plain": "plain 360 deg bore (BearingGeometry.plain)",
@@ -118,7 +129,7 @@ def _article(word: str) -> str:
 
 @dataclass(frozen=True)
 class Section:
-    """A section (TOML table) of the design file.
+    """A section (TOML table, or array of tables) of the design file.
 
     Parameters
     ----------
@@ -130,15 +141,32 @@ class Section:
         What the section holds (a lower-case phrase).
     alternative : str, optional
         A section that may stand in for this one: exactly one of the two must be given.
+    offers : str, optional
+        What the section gives as one of two alternatives, as messages offer it ("a point
+        mass in [rotor]").
     required_with : str, optional
         A section that needs this one.
+    only_with : (str, str), optional
+        (section, reason): a section without which this one is an error, and the reason
+        given in the message (a clause).
+    array : bool
+        Whether the section is an array of tables, ``[[disk]]``, each entry with the
+        section's keys; messages name an entry from 1, as ``disk[2].node``.
     """
 
     name: str
     required: bool
     description: str
     alternative: str | None = None
+    offers: str | None = None
     required_with: str | None = None
+    only_with: tuple[str, str] | None = None
+    array: bool = False
+
+    @property
+    def heading(self) -> str:
+        """The section as written in TOML, ``[rotor]`` or ``[[disk]]``."""
+        return f"[[{self.name}]]" if self.array else f"[{self.name}]"
 
 
 @dataclass(frozen=True)
@@ -167,8 +195,9 @@ class Field:
         Whether the bounds themselves are excluded.
     shape : str
         SCALAR, MATRIX (a 2x2 table, rows force x, y and columns displacement x, y),
-        SCALAR_OR_MATRIX (a scalar s means s times the identity), PAIR ([low, high]) or
-        INTEGER_PAIR (two integers, each in range).
+        SCALAR_OR_MATRIX (a scalar s means s times the identity), PAIR ([low, high]),
+        INTEGER_PAIR (two integers, each in range) or LIST ([a, b, ...], at least one
+        value, each in range).
     form : str, optional
         Name of one of alternative forms of a section (e.g. "isotropic" or "anisotropic"
         film); keys of two forms may not be mixed.
@@ -187,6 +216,9 @@ class Field:
     with_section : str, optional
         A section the key belongs with: the key is only allowed when that section is given
         (and ``required`` then applies), e.g. operating.load with [bearing].
+    not_with : (str, str), optional
+        (section, reason): a section with which the key is an error (and takes no value),
+        and the reason given in the message (a clause), e.g. operating.load with [shaft].
     required_when : (str, tuple of str, str), optional
         (section, variants, words): the key is required when that other section is given
         in one of those variants, e.g. operating.whirl_ratio with a gas [lubricant];
@@ -217,6 +249,7 @@ class Field:
     required_for: tuple[str, ...] = ()
     defaults_for: tuple[tuple[str, Any], ...] = ()
     with_section: str | None = None
+    not_with: tuple[str, str] | None = None
     required_when: tuple[str, tuple[str, ...], str] | None = None
 
     @property
@@ -276,31 +309,64 @@ class Field:
 
 SECTIONS: tuple[Section, ...] = (
     Section("design", True, "name and description of the design"),
-    Section("rotor", True, "rotor mass and the number of bearings that share it"),
+    Section("rotor", False, "a rigid rotor as a point mass: its mass and the number of "
+            "bearings that share it; give [rotor], or [shaft] for a flexible rotor",
+            alternative="shaft", offers="a point mass in [rotor]"),
+    Section("shaft", False, "a flexible rotor (stabkit.fe.FERotor): a shaft of Timoshenko "
+            "elements, either equal ones over a length (uniform form) or between given "
+            "axial positions (nodes form), with its material and proportional damping "
+            "C = alpha M + beta K, on two equal [bearing] at shaft.bearing_nodes, with the "
+            "rigid disks of [[disk]]; it needs a [bearing] with an oil [lubricant] (not "
+            "[film]), and the load on each bearing comes from the rotor: the weight of shaft "
+            "and disks and the disk forces, along -y; the point-mass analyses (map, "
+            "threshold, rules, optimiser) use half the rotor mass and the mean bearing load "
+            "(half the total static force), at which the film is solved; the "
+            "[nonlinear_check] integrates the full FE rotor in time, each bearing under its "
+            "own reaction", alternative="rotor", offers="a flexible rotor in [shaft]"),
+    Section("disk", False, "rigid disks on the nodes of the [shaft], one [[disk]] entry "
+            "each (an array of tables): a uniform annular disk of a diameter, an axial length "
+            "and a bore, with an unbalance and a static force on its node along -y (with "
+            "gravity); a journal sleeve at a bearing is a disk with no unbalance and no force",
+            only_with=("shaft", "disks sit on the nodes of a flexible rotor"), array=True),
     Section("operating", True, "operating point: the speed at which the film coefficients "
             "hold, the whirl ratio at which they are evaluated and, for a [bearing], the "
             "static load it carries"),
     Section("film", False, "linearised film coefficients of one bearing, either in the "
             "isotropic (centred film) form or as full 2x2 tables K and C; give [film], or "
-            "[bearing] and [lubricant] to compute them", alternative="bearing"),
+            "[bearing] and [lubricant] to compute them", alternative="bearing",
+            offers="the film coefficients in [film]"),
     Section("bearing", False, "a journal bearing whose film coefficients are computed by "
             "the Reynolds solver (stabkit.bearing.JournalBearing) at operating.speed: an oil "
-            "film at its static equilibrium under operating.load; a gas film at the whirl "
-            "frequency operating.whirl_ratio x speed, with the journal centred or, when "
-            "operating.load is given, at its static equilibrium under the load; the keys "
-            "depend on the type (see the table below)", alternative="film"),
+            "film at its static equilibrium under operating.load (with [shaft], the mean "
+            "bearing load of the rotor); a gas film at the whirl frequency "
+            "operating.whirl_ratio x speed, with the journal centred or, when operating.load "
+            "is given, at its static equilibrium under the load; the keys depend on the type "
+            "(see the table below)", alternative="film",
+            offers="a bearing in [bearing] with its oil or gas in [lubricant]"),
     Section("lubricant", False, "the lubricant of the [bearing]: an oil at its film "
             "temperature, in one of three forms (dynamic viscosity and density, ISO VG grade "
             "and temperature, or kinematic viscosity and density), or a gas, named (air or "
             "helium, whose viscosity follows Sutherland's law at the temperature) or given "
             "by a constant viscosity, with the ambient pressure; keys of an oil and of a gas "
-            "may not be mixed", required_with="bearing"),
+            "may not be mixed", required_with="bearing",
+            only_with=("bearing", "the lubricant is only used to solve the film of a "
+                       "[bearing]")),
     Section("bush", False, "floating bush of a flexible support; omit [bush] and [support] "
-            "together for a rigid support"),
+            "together for a rigid support",
+            only_with=("support", "give the support stiffness and damping in [support], or "
+                       "omit both for a rigid one")),
     Section("support", False, "stiffness and damping between the bush and the housing "
-            "(e.g. O-rings and a squeeze film); requires [bush]"),
+            "(e.g. O-rings and a squeeze film); requires [bush]",
+            only_with=("bush", "give the bush mass in [bush] for a flexible support, or omit "
+                       "both for a rigid one")),
     Section("map", False, "settings of the iso-damping map over the dimensionless support "
             "stiffness K_e = k_e/k_ii and damping C_e = c_e/c_ii"),
+    Section("nonlinear_check", False, "a nonlinear check of the flexible rotor: at each "
+            "speed the FE rotor of [shaft] on the nonlinear oil films of its two bearings is "
+            "integrated in time from its static equilibrium (stabkit.transient, "
+            "Design.transient_model), and the last revolutions give the orbit and full "
+            "spectrum of a node", only_with=("shaft", "the nonlinear check integrates the "
+                                             "flexible rotor of [shaft] in time")),
     Section("rules", False, "severity overrides of the design rules: \"fail\", \"advice\" "
             "or \"off\"; a rule left out keeps its own severity; and the limits of the "
             "rules, for a company's own design standard (the defaults are the seed paper's)"),
@@ -322,6 +388,8 @@ _RULE_DESCRIPTIONS = {
 
 _POSITIVE = {"minimum": 0.0, "exclusive_minimum": True}
 _NON_NEGATIVE = {"minimum": 0.0}
+_OIL_ONLY = ("shaft", "the transient of a flexible rotor needs an oil film, give an oil "
+             "(viscosity, iso_vg or kinematic_viscosity)")
 _K_TABLE = [["0.472 N/um", "0.077 N/um"], ["-0.077 N/um", "0.472 N/um"]]
 _C_TABLE = [["3 N s/m", "0 N s/m"], ["0 N s/m", "3 N s/m"]]
 
@@ -333,6 +401,49 @@ SCHEMA: tuple[Field, ...] = (
           **_POSITIVE),
     Field("rotor", "bearings", "integer", "number of identical bearings sharing the rotor "
           "mass equally", default=1, example=2, minimum=1),
+    Field("shaft", "length", "length", "shaft length [mm], divided into equal elements",
+          required=True, example="700 mm", form="uniform", **_POSITIVE),
+    Field("shaft", "elements", "integer", "number of equal elements (elements + 1 nodes)",
+          required=True, example=18, form="uniform", minimum=1),
+    Field("shaft", "nodes", "length", "axial positions of the nodes [mm], strictly "
+          "increasing, at least two; element e joins nodes e and e + 1", required=True,
+          example=["0 mm", "60 mm", "260 mm", "640 mm", "700 mm"], shape=LIST, form="nodes"),
+    Field("shaft", "diameter", "length", "outer diameter of the shaft [mm]", required=True,
+          example="15 mm", **_POSITIVE),
+    Field("shaft", "inner_diameter", "length", "bore of a hollow shaft [mm], below diameter",
+          default="0 mm", example="0 mm", **_NON_NEGATIVE),
+    Field("shaft", "youngs_modulus", "pressure", "Young's modulus E of the shaft material "
+          "[GPa]", default="200 GPa", example="200 GPa", **_POSITIVE),
+    Field("shaft", "density", "density", "density of the shaft material [kg/m^3]",
+          default="7800 kg/m^3", example="7800 kg/m^3", **_POSITIVE),
+    Field("shaft", "poisson_ratio", "dimensionless", "Poisson's ratio nu of the shaft "
+          "material, for its shear modulus E / (2 (1 + nu)) [-]", default=0.3, example=0.3,
+          minimum=-1.0, maximum=0.5, exclusive_minimum=True, exclusive_maximum=True),
+    Field("shaft", "alpha", "rate", "mass-proportional damping alpha of C = alpha M + beta K "
+          "[1/s]", default=0, example="0 1/s", **_NON_NEGATIVE),
+    Field("shaft", "beta", "time", "stiffness-proportional damping beta of C = alpha M + "
+          "beta K [s]", default=0, example="1.5e-5 s", **_NON_NEGATIVE),
+    Field("shaft", "bearing_nodes", "integer", "the nodes of the two bearings, both the "
+          "[bearing], numbered from 1 at the first node (as the stations of a drawing): two "
+          "different nodes from 1 to the number of nodes", required=True, example=[3, 17],
+          shape=INTEGER_PAIR),
+    Field("disk", "node", "integer", "the node the disk sits on, numbered from 1 like "
+          "shaft.bearing_nodes", required=True, example=7),
+    Field("disk", "diameter", "length", "outer diameter of the disk [mm]", required=True,
+          example="94.7 mm", **_POSITIVE),
+    Field("disk", "length", "length", "axial length (thickness) of the disk [mm]",
+          required=True, example="47 mm", **_POSITIVE),
+    Field("disk", "inner_diameter", "length", "bore of the disk [mm], below its diameter; "
+          "default the shaft diameter (the shaft inside the disk is in its elements)",
+          example="15 mm", **_NON_NEGATIVE),
+    Field("disk", "density", "density", "density of the disk [kg/m^3]; default the shaft's",
+          example="7800 kg/m^3", **_POSITIVE),
+    Field("disk", "unbalance", "unbalance", "unbalance m e of the disk, turning with the "
+          "shaft [g mm]", default="0 g mm", example="111 g mm", **_NON_NEGATIVE),
+    Field("disk", "unbalance_phase", "angle", "angle of the unbalance from +x at t = 0, in "
+          "the direction of rotation [deg]", default="0 deg", example="0 deg", unit="deg"),
+    Field("disk", "force", "force", "static force on the disk node along -y, with gravity "
+          "[N]", default="0 N", example="200 N", **_NON_NEGATIVE),
     Field("operating", "speed", "speed", "rotational speed [rpm]", required=True,
           example="500000 rpm", **_POSITIVE),
     Field("operating", "whirl_ratio", "dimensionless", "whirl frequency / speed at which "
@@ -343,7 +454,8 @@ SCHEMA: tuple[Field, ...] = (
     Field("operating", "load", "force", "static load on one bearing [kN]: an oil film is "
           "solved at the static equilibrium under it; a gas film too when it is given, and "
           "with the journal centred (no static load) when it is left out", example="5 kN",
-          with_section="bearing",
+          with_section="bearing", not_with=("shaft", "the load on each bearing comes from "
+                                            "the rotor, half its static force"),
           required_when=("lubricant", _OIL_FORMS, "an oil [lubricant]"), **_POSITIVE),
     Field("operating", "speed_range", "speed", "[low, high] of the speeds in which "
           "`stabkit threshold` looks for the onset of instability [rpm]; default 0.05 to 3 "
@@ -355,7 +467,8 @@ SCHEMA: tuple[Field, ...] = (
           with_section="bearing", **_POSITIVE),
     Field("operating", "load_angle", "angle", "direction of the load on the journal from "
           "+x towards +y, the direction of rotation [deg]; -90 deg is gravity along -y",
-          default="-90 deg", example="-90 deg", unit="deg", with_section="bearing"),
+          default="-90 deg", example="-90 deg", unit="deg", with_section="bearing",
+          not_with=("shaft", "the load of a flexible rotor acts along -y, with gravity")),
     Field("film", "k_direct", "stiffness", "direct stiffness k_ii [N/um]", required=True,
           example="0.472 N/um", form="isotropic", **_POSITIVE),
     Field("film", "k_cross", "stiffness", "cross-coupled stiffness k_ij [N/um]; positive "
@@ -446,10 +559,10 @@ SCHEMA: tuple[Field, ...] = (
     Field("lubricant", "gas", "choice", "the gas, its viscosity by Sutherland's law at "
           "temperature: air (U.S. Standard Atmosphere 1976) or helium (fitted to the NIST "
           "correlation), see stabkit.fluids.Gas", required=True, example="air", form="gas",
-          choices=tuple(GASES)),
+          choices=tuple(GASES), not_with=_OIL_ONLY),
     Field("lubricant", "gas_viscosity", "dynamic_viscosity", "constant dynamic viscosity of "
           "a gas [Pa s], independent of temperature", required=True, example="1.82e-5 Pa s",
-          form="gas_viscosity", **_POSITIVE),
+          form="gas_viscosity", not_with=_OIL_ONLY, **_POSITIVE),
     Field("lubricant", "ambient_pressure", "pressure", "ambient pressure p_a around a gas "
           "bearing, at its ends and in its relief grooves [kPa]", default="101.325 kPa",
           example="101.325 kPa", unit="kPa", only=_GAS_FORMS, **_POSITIVE),
@@ -468,6 +581,19 @@ SCHEMA: tuple[Field, ...] = (
           default=[0.1, 100], example=[0.1, 100], shape=PAIR, **_POSITIVE),
     Field("map", "points", "integer", "number of points per axis", default=200,
           example=200, minimum=10, maximum=2000),
+    Field("nonlinear_check", "speeds", "speed", "shaft speeds of the runs [Hz or rpm]",
+          required=True, example=["35 Hz", "60 Hz"], shape=LIST, **_POSITIVE),
+    Field("nonlinear_check", "duration", "time", "time integrated at each speed from the "
+          "static equilibrium [s]", default="1 s", example="1 s", **_POSITIVE),
+    Field("nonlinear_check", "revolutions", "integer", "revolutions at the end of each run "
+          "that make the orbit and the full spectrum, within the duration at the slowest "
+          "speed", default=10, example=10, minimum=1),
+    Field("nonlinear_check", "node", "integer", "the node whose orbit is shown, numbered "
+          "from 1 like shaft.bearing_nodes; default the first bearing node", example=3),
+    Field("nonlinear_check", "grid", "integer", "finite-volume cells of the films in the "
+          "transient [around the circumference, over half the length], at least 12 around "
+          "(stabkit.transient.TRANSIENT_GRID)", default=list(TRANSIENT_GRID),
+          example=list(TRANSIENT_GRID), minimum=2, maximum=1000, shape=INTEGER_PAIR),
     *(Field("rules", rule, "severity", description, example="advice")
       for rule, description in _RULE_DESCRIPTIONS.items()),
     Field("rules", "bush_mass_ratio_max", "dimensionless", "largest bush mass ratio M_b "
@@ -489,6 +615,37 @@ SCHEMA: tuple[Field, ...] = (
 """Every key of a design file, section by section."""
 
 
+@dataclass(frozen=True)
+class NonlinearCheckSettings:
+    """The runs of ``[nonlinear_check]``.
+
+    Parameters
+    ----------
+    speeds : tuple of float
+        Shaft speeds of the runs [rad/s].
+    duration : float
+        Time integrated at each speed from the static equilibrium [s].
+    revolutions : int
+        Revolutions at the end of each run that make the orbit and the full spectrum.
+    node : int
+        Node whose orbit is shown (from 0).
+    grid : (int, int)
+        Film grid of the transient (cells around the circumference, over half the length).
+    """
+
+    speeds: tuple[float, ...]
+    duration: float
+    revolutions: int
+    node: int
+    grid: tuple[int, int]
+
+    def to_dict(self) -> dict:
+        """Plain-Python form (SI units), the node numbered from 1 as in the design file."""
+        return {"speeds": list(self.speeds), "duration": self.duration,
+                "revolutions": self.revolutions, "node": self.node + 1,
+                "grid": list(self.grid)}
+
+
 @dataclass(frozen=True, eq=False)
 class Design:
     """A validated design, in SI units.
@@ -498,9 +655,9 @@ class Design:
     name, description : str
         Name and free text of the design.
     rotor_mass : float
-        Total rotor mass [kg].
+        Total rotor mass [kg]; with ``[shaft]`` the mass of the FE rotor (shaft and disks).
     bearings : int
-        Number of identical bearings sharing the rotor mass equally.
+        Number of identical bearings sharing the rotor mass equally (2 with ``[shaft]``).
     speed : float
         Rotational speed [rad/s].
     whirl_ratio : float or None
@@ -530,8 +687,9 @@ class Design:
     bearing_type : str or None
         ``bearing.type`` as written in the file ("two_axial_groove").
     load : float or None
-        Static load on one bearing [N] (with ``[bearing]``); None for a gas film evaluated
-        with the journal centred.
+        Static load on one bearing [N] (with ``[bearing]``); with ``[shaft]`` the mean
+        bearing load, half the total static force; None for a gas film evaluated with the
+        journal centred.
     load_angle : float
         Direction of the load on the journal from +x towards +y [rad]; the load vector is
         ``load * (cos(load_angle), sin(load_angle))``.
@@ -545,6 +703,17 @@ class Design:
     operating_range : (float, float) or None
         Speeds the rotor runs at [rad/s] (``operating.operating_range``), for a robust
         support design.
+    fe_rotor : FERotor or None
+        The flexible rotor of ``[shaft]`` and ``[[disk]]``; None for a point mass.
+    bearing_nodes : (int, int) or None
+        Nodes of the two bearings (from 0), both ``bearing``; None without ``[shaft]``.
+    unbalance : tuple of Unbalance
+        Unbalances of the disks [kg m] at their nodes (from 0).
+    static_force : numpy.ndarray or None
+        Static force vector of the FE rotor (n_dof,) [N, N m], read-only: the weight of
+        shaft and disks and the disk forces, along -y; None without ``[shaft]``.
+    nonlinear : NonlinearCheckSettings or None
+        The runs of ``[nonlinear_check]``; None when it is not asked for.
     """
 
     name: str
@@ -570,6 +739,11 @@ class Design:
     equilibrium: Equilibrium | None = None
     speed_range: tuple[float, float] | None = None
     operating_range: tuple[float, float] | None = None
+    fe_rotor: FERotor | None = None
+    bearing_nodes: tuple[int, int] | None = None
+    unbalance: tuple[Unbalance, ...] = ()
+    static_force: np.ndarray | None = None
+    nonlinear: NonlinearCheckSettings | None = None
 
     @property
     def mass_per_bearing(self) -> float:
@@ -587,6 +761,38 @@ class Design:
         if self.load is None:
             return None
         return self.load * np.array([math.cos(self.load_angle), math.sin(self.load_angle)])
+
+    def transient_model(self, speed: float, grid: tuple[int, int] | None = None
+                        ) -> TransientModel:
+        """The flexible rotor on the nonlinear films of its two bearings, for time
+        integration.
+
+        Parameters
+        ----------
+        speed : float
+            Shaft speed [rad/s].
+        grid : (int, int), optional
+            Film grid of the transient; by default ``nonlinear.grid``, or
+            :data:`~stabkit.transient.TRANSIENT_GRID` without ``[nonlinear_check]``.
+
+        Returns
+        -------
+        TransientModel
+            :attr:`fe_rotor` at ``speed`` with :attr:`bearing` at both
+            :attr:`bearing_nodes`, :attr:`static_force` and :attr:`unbalance`.
+
+        Raises
+        ------
+        InputError
+            When the design has no ``[shaft]``.
+        """
+        if self.fe_rotor is None:
+            raise InputError("[shaft]: the design has no flexible rotor to integrate in time; "
+                             "describe the rotor in [shaft] instead of [rotor].")
+        if grid is None:
+            grid = TRANSIENT_GRID if self.nonlinear is None else self.nonlinear.grid
+        return TransientModel(self.fe_rotor, speed, {j: self.bearing for j in self.bearing_nodes},
+                              self.static_force, self.unbalance, grid)
 
     def to_dict(self) -> dict:
         """Plain-Python form (SI units) for JSON output."""
@@ -608,6 +814,28 @@ class Design:
             "load": self.load, "load_angle": self.load_angle,
             "equilibrium": None if self.equilibrium is None
             else _equilibrium_dict(self.equilibrium),
+            "shaft": None if self.fe_rotor is None else self._shaft_dict(),
+            "nonlinear_check": None if self.nonlinear is None else self.nonlinear.to_dict(),
+        }
+
+    def _shaft_dict(self) -> dict:
+        """Plain-Python form (SI) of the flexible rotor, nodes numbered from 1 as in the
+        design file."""
+        shaft = self.fe_rotor.shaft
+        material = shaft.material[0]
+        return {
+            "nodes": shaft.nodes.tolist(), "diameter": float(shaft.outer_diameter[0]),
+            "inner_diameter": float(shaft.inner_diameter[0]),
+            "material": {"youngs_modulus": material.youngs_modulus,
+                         "density": material.density,
+                         "poisson_ratio": material.poisson_ratio},
+            "alpha": self.fe_rotor.alpha, "beta": self.fe_rotor.beta,
+            "bearing_nodes": [j + 1 for j in self.bearing_nodes],
+            "disks": [{"node": d.node + 1, "mass": d.mass, "polar_inertia": d.polar_inertia,
+                       "diametral_inertia": d.diametral_inertia} for d in self.fe_rotor.disks],
+            "unbalance": [{"node": u.node + 1, "magnitude": u.magnitude, "phase": u.phase}
+                          for u in self.unbalance],
+            "static_force": self.static_force.tolist(),
         }
 
 
@@ -655,55 +883,76 @@ def _fields(section: str) -> list[Field]:
     return [f for f in SCHEMA if f.section == section]
 
 
+def _section(name: str) -> Section:
+    return next(s for s in SECTIONS if s.name == name)
+
+
 def _check_sections(data: dict) -> None:
-    """Unknown, malformed and missing sections; [bush] and [support] together; [film] or
-    [bearing] with [lubricant]."""
+    """Unknown, malformed and missing sections; one of two alternatives ([rotor] or
+    [shaft], [film] or [bearing]); a [bearing] with [shaft]; sections that need another
+    ([lubricant] with [bearing], [bush] with [support], [[disk]] with [shaft])."""
     names = [s.name for s in SECTIONS]
     for name, table in data.items():
         if name not in names:
             raise InputError(f"[{name}]: unknown section{_did_you_mean(name, names, '[{}]')}; "
-                             f"the sections are {', '.join(f'[{n}]' for n in names)}.")
-        if not isinstance(table, dict):
+                             f"the sections are {', '.join(s.heading for s in SECTIONS)}.")
+        if not _section(name).array and not isinstance(table, dict):
             raise InputError(f"{name}: {quote(table)} is not a table; write the section "
                              f"as [{name}] followed by its keys.")
+        if _section(name).array and isinstance(table, dict):
+            raise InputError(f"{name}: [{name}] is a single table; write each entry as "
+                             f"[[{name}]] followed by its keys (an array of tables).")
+        if _section(name).array and not (isinstance(table, list)
+                                         and all(isinstance(e, dict) for e in table)):
+            raise InputError(f"{name}: {quote(table)} is not an array of tables; write each "
+                             f"entry as [[{name}]] followed by its keys.")
+    if "shaft" in data and "film" in data:
+        raise InputError("film: [film] is given with [shaft]; a flexible rotor needs its "
+                         "bearing film solved, so give [bearing] and an oil [lubricant] "
+                         "instead of the film coefficients.")
+    if "shaft" in data and "bearing" not in data:
+        raise InputError("[bearing]: required section is missing with [shaft]; a flexible "
+                         "rotor needs a journal bearing whose film is solved, give [bearing] "
+                         "and an oil [lubricant].")
     for section in SECTIONS:
+        other = section.alternative
         if section.required and section.name not in data:
             raise InputError(f"[{section.name}]: required section is missing; it gives the "
                              f"{section.description}.")
-    if "film" in data and "bearing" in data:
-        raise InputError("bearing: [film] and [bearing] are both given; give the film "
-                         "coefficients in [film], or the bearing to compute them from in "
-                         "[bearing], not both.")
-    if "film" not in data and "bearing" not in data:
-        raise InputError("[film]: required section is missing; give the film coefficients "
-                         "in [film], or a bearing in [bearing] with its oil or gas in "
-                         "[lubricant].")
+        if other is None:
+            continue
+        offers = f"{section.offers}, or {_section(other).offers}"
+        if section.name not in data and other not in data:
+            raise InputError(f"[{section.name}]: required section is missing; give "
+                             f"{offers}.")
+        if section.name in data and other in data:
+            first, second = sorted((section.name, other), key=names.index)
+            raise InputError(f"{second}: [{first}] and [{second}] are both given; give "
+                             f"{offers}, not both.")
     for section in SECTIONS:
         needs = section.required_with
         if needs is not None and needs in data and section.name not in data:
             raise InputError(f"[{section.name}]: required section is missing with "
                              f"[{needs}]; it gives {section.description}.")
-    if "lubricant" in data and "bearing" not in data:
-        raise InputError("lubricant: [lubricant] is given without [bearing]; the "
-                         "lubricant is only used to solve the film of a [bearing].")
-    if "support" in data and "bush" not in data:
-        raise InputError("support: [support] is given without [bush]; give the bush mass "
-                         "in [bush] for a flexible support, or omit both for a rigid one.")
-    if "bush" in data and "support" not in data:
-        raise InputError("bush: [bush] is given without [support]; give the support "
-                         "stiffness and damping in [support], or omit both for a rigid one.")
+    for section in SECTIONS:
+        if section.only_with is None:
+            continue
+        needs, reason = section.only_with
+        if section.name in data and needs not in data:
+            raise InputError(f"{section.name}: {section.heading} is given without "
+                             f"[{needs}]; {reason}.")
 
 
-def _check_keys(section: str, table: dict) -> None:
-    """Keys that the schema does not know."""
-    keys = [f.key for f in _fields(section)]
+def _check_keys(section: Section, table: dict, label: str) -> None:
+    """Keys that the schema does not know, named as ``label.key``."""
+    keys = [f.key for f in _fields(section.name)]
     for key in table:
         if key not in keys:
-            raise InputError(f"{section}.{key}: unknown key{_did_you_mean(key, keys)}; "
-                             f"the keys of [{section}] are {', '.join(keys)}.")
+            raise InputError(f"{label}.{key}: unknown key{_did_you_mean(key, keys)}; "
+                             f"the keys of {section.heading} are {', '.join(keys)}.")
 
 
-_FORM_WHAT = {"film": "coefficients", "lubricant": "viscosity"}
+_FORM_WHAT = {"film": "coefficients", "lubricant": "viscosity", "shaft": "nodes"}
 
 
 def _active_form(section: str, table: dict) -> str | None:
@@ -837,7 +1086,7 @@ def _parse(raw: Any, kind: str, name: str) -> float:
     """:func:`stabkit.units.parse_quantity` for the kinds of :data:`QUANTITY_KINDS`."""
     if kind in KINDS:
         return parse_quantity(raw, kind, name)
-    spec = QUANTITY_KINDS[kind]     # "force", until stabkit.units has it
+    spec = QUANTITY_KINDS[kind]     # "force", "rate", "unbalance", until stabkit.units has them
     if isinstance(raw, numbers.Real) and not isinstance(raw, bool):
         return _units._parse_number(raw, spec, name)
     if isinstance(raw, str):
@@ -877,6 +1126,17 @@ def _pair(field: Field, raw: Any) -> tuple[float, float]:
     return low, high
 
 
+def _list(field: Field, raw: Any) -> tuple[float, ...]:
+    """[a, b, ...], at least one value, each in range."""
+    if not isinstance(raw, list):
+        raise InputError(f"{field.name}: {quote(raw)} is not a list; expected [a, b, ...] "
+                         f"with {field.noun} in each entry, e.g. {quote(field.example)}.")
+    if not raw:
+        raise InputError(f"{field.name}: [] is empty; expected at least one value, "
+                         f"e.g. {quote(field.example)}.")
+    return tuple(_quantity(field, v, f"{field.name}[{i}]") for i, v in enumerate(raw))
+
+
 def _not_a_choice(field: Field, name: str, raw: Any) -> InputError:
     if all(isinstance(c, str) for c in field.choices):
         hint = _did_you_mean(raw, list(field.choices)) if isinstance(raw, str) else ""
@@ -890,7 +1150,7 @@ def _not_a_choice(field: Field, name: str, raw: Any) -> InputError:
 def _integer(field: Field, raw: Any, name: str | None = None) -> int:
     name = name or field.name
     if not isinstance(raw, int) or isinstance(raw, bool):
-        wanted = field.noun if field.choices else f"an integer {field.range_text()}"
+        wanted = field.noun if field.choices else f"an integer {field.range_text()}".rstrip()
         raise InputError(f"{name}: {quote(raw)} is not an integer; expected {wanted}.")
     if field.choices and raw not in field.choices:
         raise _not_a_choice(field, name, raw)
@@ -901,9 +1161,9 @@ def _integer(field: Field, raw: Any, name: str | None = None) -> int:
 
 def _integer_pair(field: Field, raw: Any) -> tuple[int, int]:
     if not (isinstance(raw, list) and len(raw) == 2):
+        each = f"an integer {field.range_text()}".rstrip()
         raise InputError(f"{field.name}: {quote(raw)} is not a pair of integers; expected "
-                         f"[a, b] with each an integer {field.range_text()}, "
-                         f"e.g. {quote(field.example)}.")
+                         f"[a, b] with each {each}, e.g. {quote(field.example)}.")
     return tuple(_integer(field, v, f"{field.name}[{i}]") for i, v in enumerate(raw))
 
 
@@ -944,6 +1204,8 @@ def _convert(field: Field, raw: Any) -> Any:
         return _choice(field, raw)
     if field.shape == PAIR:
         return _pair(field, raw)
+    if field.shape == LIST:
+        return _list(field, raw)
     if field.shape == MATRIX or (field.shape == SCALAR_OR_MATRIX and isinstance(raw, list)):
         return _table(field, raw)
     value = _quantity(field, raw, field.name)
@@ -951,52 +1213,78 @@ def _convert(field: Field, raw: Any) -> Any:
 
 
 def _values(data: dict) -> tuple[dict[str, Any], dict[str, str | None]]:
-    """All fields by "section.key", converted, left-out keys taking their default or None;
-    and the variant (form or type) of each section, None when it has none or is absent."""
+    """All fields by "section.key", converted, left-out keys taking their default or None,
+    and for an array section the list of its entries, each a dict by key; and the variant
+    (form or type) of each section, None when it has none or is absent."""
     values: dict[str, Any] = {}
     variants: dict[str, str | None] = {}
     for section in SECTIONS:
         table = data.get(section.name)
-        if table is not None:
-            _check_keys(section.name, table)
-        variant = None if table is None else _variant(section.name, table)
-        variants[section.name] = variant
-        for field in _fields(section.name):
-            if field.form is not None and field.form != variant:
-                continue
-            if field.with_section is not None and field.with_section not in data:
-                if table is not None and field.key in table:
-                    raise InputError(f"{field.name}: only used with [{field.with_section}]; "
-                                     f"leave {field.key} out, or give [{field.with_section}].")
-                values[field.name] = (None if field.default is None
-                                      else _convert(field, field.default))
-                continue
-            if table is not None and not field.used_by(variant):
-                if field.key in table:
-                    raise _not_used(field, variant, table)
-                values[field.name] = None
-                continue
-            default = field.default_for(variant)
-            if table is not None and field.key in table:
-                values[field.name] = _convert(field, table[field.key])
-            elif table is not None and field.is_required(variant):
-                where = (f" with [{field.with_section}]" if field.with_section
-                         else "" if field.required else _for(section.name, variant))
-                raise InputError(f"{field.name}: required key is missing{where}"
-                                 f"; expected {field.noun}, e.g. {field.key} = "
-                                 f"{quote(field.example)}.")
-            elif default is not None and field.used_by(variant):
-                values[field.name] = _convert(field, default)
-            else:
-                values[field.name] = None
+        if section.array:
+            values[section.name] = [_table_values(section, entry, data,
+                                                  f"{section.name}[{i}]")[0]
+                                    for i, entry in enumerate(table or [], start=1)]
+            variants[section.name] = None
+            continue
+        own, variants[section.name] = _table_values(section, table, data, section.name)
+        values.update({f"{section.name}.{key}": value for key, value in own.items()})
     for field in SCHEMA:
         if field.required_when is None or values[field.name] is not None:
             continue
         section, forms, words = field.required_when
-        if field.section in data and variants[section] in forms:
+        excluded = field.not_with is not None and field.not_with[0] in data
+        if field.section in data and variants[section] in forms and not excluded:
             raise InputError(f"{field.name}: required key is missing with {words}; expected "
                              f"{field.noun}, e.g. {field.key} = {quote(field.example)}.")
     return values, variants
+
+
+def _table_values(section: Section, table: dict | None, data: dict, label: str
+                  ) -> tuple[dict[str, Any], str | None]:
+    """The fields of one table of a section (None when absent) by key, converted, left-out
+    keys taking their default or None; and the table's variant. Messages name the table
+    as ``label`` ("disk[2]" for an entry of an array)."""
+    values: dict[str, Any] = {}
+    if table is not None:
+        _check_keys(section, table, label)
+    variant = None if table is None else _variant(section.name, table)
+    for field in _fields(section.name):
+        key = field.key
+        if label != section.name:
+            field = replace(field, section=label)
+        if field.form is not None and field.form != variant:
+            continue
+        if field.not_with is not None and field.not_with[0] in data:
+            if table is not None and key in table:
+                raise InputError(f"{field.name}: not used with [{field.not_with[0]}]; "
+                                 f"{field.not_with[1]}.")
+            values[key] = None
+            continue
+        if field.with_section is not None and field.with_section not in data:
+            if table is not None and key in table:
+                raise InputError(f"{field.name}: only used with [{field.with_section}]; "
+                                 f"leave {key} out, or give [{field.with_section}].")
+            values[key] = None if field.default is None else _convert(field, field.default)
+            continue
+        if table is not None and not field.used_by(variant):
+            if key in table:
+                raise _not_used(field, variant, table)
+            values[key] = None
+            continue
+        default = field.default_for(variant)
+        if table is not None and key in table:
+            values[key] = _convert(field, table[key])
+        elif table is not None and field.is_required(variant):
+            where = (f" with [{field.with_section}]" if field.with_section
+                     else "" if field.required else _for(section.name, variant))
+            raise InputError(f"{field.name}: required key is missing{where}"
+                             f"; expected {field.noun}, e.g. {key} = "
+                             f"{quote(field.example)}.")
+        elif default is not None and field.used_by(variant):
+            values[key] = _convert(field, default)
+        else:
+            values[key] = None
+    return values, variant
 
 
 def _for(section: str, variant: str) -> str:
@@ -1152,10 +1440,13 @@ def _wave(values: dict[str, Any], data: dict) -> BearingGeometry:
 
 
 def _bearing(values: dict[str, Any], variants: dict[str, str | None], data: dict,
-             speed: float, whirl_ratio: float | None
+             speed: float, whirl_ratio: float | None, load: float | None, angle: float,
+             load_name: str, load_text: str
              ) -> tuple[JournalBearing, Equilibrium | None, FilmCoefficients]:
-    """The journal bearing of [bearing] and [lubricant] and its film: under operating.load,
-    or for a gas without a load with the journal centred (no equilibrium, None)."""
+    """The journal bearing of [bearing] and [lubricant] and its film: under the load [N]
+    at ``angle`` [rad], or for a gas without a load with the journal centred (no
+    equilibrium, None); ``load_name`` is the field messages name for the load and
+    ``load_text`` the load as they show it."""
     kind = variants["bearing"]
     grid = values["bearing.grid"]
     if grid is not None and grid[0] < 8:
@@ -1176,24 +1467,23 @@ def _bearing(values: dict[str, Any], variants: dict[str, str | None], data: dict
     # a gas film depends on the whirl frequency (required with a gas by the schema); an
     # oil film only records it
     whirl_freq = None if whirl_ratio is None else whirl_ratio * speed
-    W, angle = values["operating.load"], values["operating.load_angle"]
     where = f"at {format_quantity(speed, 'rpm')}"
-    if W is not None:
-        where = f"under {quote(_raw(data, 'operating.load'))} {where}"
+    if load is not None:
+        where = f"under {load_text} {where}"
     eq = None
     try:
-        if W is not None:
-            load = (W * math.cos(angle), W * math.sin(angle))
-            eq = _with_attitude(bearing.equilibrium(load, speed))
+        if load is not None:
+            vector = (load * math.cos(angle), load * math.sin(angle))
+            eq = _with_attitude(bearing.equilibrium(vector, speed))
         # the same coefficients as bearing.coefficients(speed, whirl_freq, load=load),
         # without a second Newton solve for the equilibrium
         position = (0.0, 0.0) if eq is None else eq.eccentricity
         film = bearing.coefficients(speed, whirl_freq, eccentricity=position)
     except ConvergenceError as err:
-        if eq is not None or W is None:
+        if eq is not None or load is None:
             raise InputError(f"bearing: the {'gas' if gas else 'oil'} film cannot be solved "
                              f"{where} ({err}).") from None
-        raise InputError(f"operating.load: the bearing finds no static equilibrium "
+        raise InputError(f"{load_name}: the bearing finds no static equilibrium "
                          f"{where}: {err}.") from None
     except InputError as err:
         raise InputError(f"bearing: the film cannot be solved ({err})") from None
@@ -1202,13 +1492,117 @@ def _bearing(values: dict[str, Any], variants: dict[str, str | None], data: dict
             raise
         # near the bore the gas solver's sparse LU may find its Jacobian singular (scipy
         # raises a plain RuntimeError), on the way to the equilibrium or at it
-        if W is None:
+        if load is None:
             raise InputError(f"bearing: the gas film cannot be solved {where} (the film "
                              f"solver failed: {err}).") from None
-        raise InputError(f"operating.load: the gas film cannot be solved {where} (the film "
+        raise InputError(f"{load_name}: the gas film cannot be solved {where} (the film "
                          f"solver failed: {err}); a smaller load keeps the journal further "
                          f"from the bore.") from None
     return bearing, eq, film
+
+
+def _node(name: str, raw: int, n_nodes: int) -> int:
+    """A node numbered from 1 in the file, checked against the shaft, from 0."""
+    if not 1 <= raw <= n_nodes:
+        raise InputError(f"{name}: {raw} is out of range; expected a node from 1 to "
+                         f"{n_nodes}, the number of nodes of the shaft.")
+    return raw - 1
+
+
+def _shaft(values: dict[str, Any], variants: dict[str, str | None], data: dict) -> Shaft:
+    """The shaft of [shaft] in either form, its bore and nodes checked."""
+    def v(key: str) -> Any:
+        return values[f"shaft.{key}"]
+
+    outer, inner = v("diameter"), v("inner_diameter")
+    if not inner < outer:
+        raise InputError(f"shaft.inner_diameter: {quote(_raw(data, 'shaft.inner_diameter'))} "
+                         f"is out of range; expected a length below shaft.diameter = "
+                         f"{quote(_raw(data, 'shaft.diameter'))}.")
+    material = Material(v("youngs_modulus"), v("density"), poisson_ratio=v("poisson_ratio"))
+    if variants["shaft"] == "uniform":
+        return Shaft.uniform(v("length"), outer, v("elements"), inner_diameter=inner,
+                             material=material)
+    nodes, raw = v("nodes"), _raw(data, "shaft.nodes")
+    if len(nodes) < 2:
+        raise InputError(f"shaft.nodes: {quote(raw)} has one node; expected at least two "
+                         f"axial positions, e.g. {quote(['0 mm', '700 mm'])}.")
+    for i in range(1, len(nodes)):
+        if not nodes[i] > nodes[i - 1]:
+            raise InputError(f"shaft.nodes[{i}]: {quote(raw[i])} is not beyond "
+                             f"shaft.nodes[{i - 1}] = {quote(raw[i - 1])}; expected strictly "
+                             f"increasing axial positions.")
+    return Shaft(np.array(nodes), outer, inner, material)
+
+
+def _flexible(values: dict[str, Any], variants: dict[str, str | None], data: dict
+              ) -> dict[str, Any]:
+    """The flexible rotor of [shaft], [[disk]] and [nonlinear_check], as the fields of
+    :class:`Design`: fe_rotor, bearing_nodes, unbalance, static_force and nonlinear."""
+    shaft = _shaft(values, variants, data)
+    n = shaft.nodes.size
+    first, second = (_node(f"shaft.bearing_nodes[{i}]", j, n)
+                     for i, j in enumerate(values["shaft.bearing_nodes"]))
+    if first == second:
+        raise InputError(f"shaft.bearing_nodes: {quote(_raw(data, 'shaft.bearing_nodes'))} "
+                         f"names node {first + 1} twice; expected two different nodes, one "
+                         f"for each bearing.")
+    disks, unbalance, forces = [], [], []
+    for i, (entry, raw) in enumerate(zip(values["disk"], data.get("disk", [])), start=1):
+        node = _node(f"disk[{i}].node", entry["node"], n)
+        outer = entry["diameter"]
+        inner = shaft.outer_diameter[0] if entry["inner_diameter"] is None \
+            else entry["inner_diameter"]
+        if not inner < outer:
+            if "inner_diameter" in raw:
+                raise InputError(f"disk[{i}].inner_diameter: {quote(raw['inner_diameter'])} "
+                                 f"is out of range; expected a length below disk[{i}].diameter "
+                                 f"= {quote(raw['diameter'])}.")
+            raise InputError(f"disk[{i}].diameter: {quote(raw['diameter'])} is out of range; "
+                             f"expected a length above its bore, the shaft diameter "
+                             f"{quote(_raw(data, 'shaft.diameter'))} unless "
+                             f"disk[{i}].inner_diameter is given.")
+        density = shaft.material[0].density if entry["density"] is None else entry["density"]
+        disks.append(Disk.from_geometry(node, outer, entry["length"], inner_diameter=inner,
+                                        density=density))
+        if entry["unbalance"] > 0:
+            unbalance.append(Unbalance(node, entry["unbalance"], entry["unbalance_phase"]))
+        forces.append((node, entry["force"]))
+    rotor = FERotor(shaft, tuple(disks), alpha=values["shaft.alpha"],
+                    beta=values["shaft.beta"])
+    static_force = rotor.gravity_force()
+    for node, force in forces:
+        static_force += rotor.point_force(node, fy=-force)
+    return {"fe_rotor": rotor, "bearing_nodes": (first, second),
+            "unbalance": tuple(unbalance), "static_force": _read_only(static_force),
+            "nonlinear": _nonlinear(values, data, n, first)}
+
+
+def _nonlinear(values: dict[str, Any], data: dict, n_nodes: int, first_bearing: int
+               ) -> NonlinearCheckSettings | None:
+    """The runs of [nonlinear_check], checked against the shaft; None when absent."""
+    if "nonlinear_check" not in data:
+        return None
+
+    def v(key: str) -> Any:
+        return values[f"nonlinear_check.{key}"]
+
+    speeds, duration, revolutions, grid = (v(key) for key in ("speeds", "duration",
+                                                              "revolutions", "grid"))
+    if grid[0] < 12:
+        raise InputError(f"nonlinear_check.grid[0]: {grid[0]} is out of range; expected at "
+                         f"least 12 cells around the circumference.")
+    slowest = min(speeds)
+    needed = revolutions * 2 * math.pi / slowest
+    if needed > duration:
+        written = quote(data["nonlinear_check"].get("duration", format_quantity(duration, "s")))
+        raise InputError(f"nonlinear_check.revolutions: {revolutions} revolutions at "
+                         f"{format_quantity(slowest, 'Hz')} take "
+                         f"{format_quantity(needed, 's')}, longer than duration = {written}; "
+                         f"expected fewer revolutions or a longer duration.")
+    node = first_bearing if v("node") is None else _node("nonlinear_check.node", v("node"),
+                                                          n_nodes)
+    return NonlinearCheckSettings(speeds, duration, revolutions, node, grid)
 
 
 def parse_design(text: str, source: str = "<string>") -> Design:
@@ -1219,7 +1613,8 @@ def parse_design(text: str, source: str = "<string>") -> Design:
     (:meth:`stabkit.bearing.JournalBearing.coefficients`), a fraction of a second on the
     default grid. A gas film's coefficients are taken at the whirl frequency
     ``operating.whirl_ratio * operating.speed``, at the equilibrium under the load or,
-    without ``operating.load``, with the journal centred.
+    without ``operating.load``, with the journal centred. With ``[shaft]`` the FE rotor is
+    built and the oil film solved under the mean bearing load, half its static force.
 
     Parameters
     ----------
@@ -1240,10 +1635,12 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         For invalid TOML (with its line), unknown sections or keys (with a "did you mean"
         hint), missing required keys, wrong units, types or ranges, [bush] without
         [support] or the reverse, a film given in two forms at once, [film] and [bearing]
-        together or neither, keys that the bearing type does not use, keys of an oil and a
-        gas in one [lubricant], a gas without operating.whirl_ratio or an oil without
-        operating.load, and a load under which the bearing has no equilibrium (named as
-        operating.load).
+        together or neither, [rotor] and [shaft] together or neither, [shaft] without an
+        oil [bearing], [[disk]] or [nonlinear_check] without [shaft], a [disk] written as
+        one table, nodes outside the shaft, keys that the bearing type does not use, keys
+        of an oil and a gas in one [lubricant], a gas without operating.whirl_ratio or an
+        oil without operating.load, and a load under which the bearing has no equilibrium
+        (named as operating.load, or as shaft for the load of a flexible rotor).
     """
     try:
         data = tomllib.loads(text)
@@ -1262,13 +1659,25 @@ def parse_design(text: str, source: str = "<string>") -> Design:
                          f"rules.support_stiffness_ratio_max = "
                          f"{limits['support_stiffness_ratio_max']:g}.")
     bearing = eq = None
+    flexible: dict[str, Any] = {}
+    mass, bearings = values["rotor.mass"], values["rotor.bearings"]
+    load, angle = values["operating.load"], values["operating.load_angle"]
+    load_name, load_text = "operating.load", quote(data["operating"].get("load"))
+    if "shaft" in data:
+        flexible = _flexible(values, variants, data)
+        mass, bearings = flexible["fe_rotor"].mass, 2
+        # the mean bearing reaction: half the total static force, along -y
+        load, angle = -0.5 * float(np.sum(flexible["static_force"][1::4])), -0.5 * math.pi
+        load_name, load_text = "shaft", (f"the rotor's mean bearing load "
+                                         f"{format_quantity(load, 'N')}")
     if "bearing" in data:
-        bearing, eq, film = _bearing(values, variants, data, speed, whirl_ratio)
+        bearing, eq, film = _bearing(values, variants, data, speed, whirl_ratio, load, angle,
+                                     load_name, load_text)
     else:
         film = _film(values, speed, whirl_ratio)
     return Design(
         name=values["design.name"], description=values["design.description"],
-        rotor_mass=values["rotor.mass"], bearings=values["rotor.bearings"], speed=speed,
+        rotor_mass=mass, bearings=bearings, speed=speed,
         whirl_ratio=whirl_ratio, film=film,
         bush_mass=values["bush.mass"],
         support_stiffness=_read_only(values["support.stiffness"]),
@@ -1276,9 +1685,9 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         map_K_e=values["map.K_e"], map_C_e=values["map.C_e"],
         map_points=values["map.points"], rules=rules, rule_limits=limits, source=source,
         bearing=bearing, bearing_type=variants["bearing"],
-        load=values["operating.load"], load_angle=values["operating.load_angle"],
+        load=load, load_angle=angle,
         equilibrium=eq, speed_range=values["operating.speed_range"],
-        operating_range=values["operating.operating_range"],
+        operating_range=values["operating.operating_range"], **flexible,
     )
 
 

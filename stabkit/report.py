@@ -46,6 +46,10 @@ REFERENCES = [
     "D. E. Sneck, J. H. Vohr, \"Hydrodynamic lubrication\", CRC Handbook of Lubrication, "
     "Vol. II (1983): Reynolds equation, dynamic coefficients, threshold of instability "
     "(eqs. 29-31, 56-58).",
+    "C. A. A. Viana, D. S. Alves, T. H. Machado, \"Linear and nonlinear performance "
+    "analysis of hydrodynamic journal bearings with different geometries\", Appl. Sci. 12 "
+    "(2022) 3215: FE rotor, Newmark with Reynolds forces, orbits and full spectra (the "
+    "nonlinear check).",
     "D. Henrion, M. Sebek, V. Kucera, \"Positive polynomials and robust stabilization with "
     "fixed-order controllers\", IEEE Trans. Autom. Control 48 (2003) 1178-1186: the "
     "positive-realness condition of the support optimiser.",
@@ -209,6 +213,22 @@ def _recommendation(system, design: Design) -> dict:
             "result": best.to_dict()}
 
 
+def _nonlinear(design: Design, figures: dict) -> tuple[dict, list[str]]:
+    """The nonlinear check of the design: its numbers, its figure (into ``figures``) and
+    a note for each speed whose nonlinear orbit is not settled."""
+    from .nonlinear_check import nonlinear_check
+
+    result = nonlinear_check(design)
+    if any(p.results for p in result.points):
+        figures["nonlinear"] = _png(result.plot())
+    unsettled = [f'{p.speed / (2 * np.pi):.4g} Hz ({p.periodicity["nonlinear"]:.1%})'
+                 for p in result.unsettled()]
+    notes = [f"nonlinear check: the nonlinear orbit still changes over its last revolution "
+             f"at {', '.join(unsettled)}; a longer nonlinear_check.duration settles it."
+             ] if unsettled else []
+    return result.to_dict(), notes
+
+
 def build_report(design: Design, speed_system=None) -> Report:
     """Run every analysis of a design and keep its numbers and figures.
 
@@ -252,8 +272,11 @@ def build_report(design: Design, speed_system=None) -> Report:
     if check.map is not None:
         figures["map"] = _png(check.map.plot().figure)
         data["recommendation"] = _recommendation(system, design)
+    notes = []
+    if design.nonlinear is not None:
+        data["nonlinear_check"], notes = _nonlinear(design, figures)
     data["warnings"] = _warnings(design, check, speed_system_used) + sorted(
-        {str(w.message) for w in caught})
+        {str(w.message) for w in caught}) + notes
     data["references"] = REFERENCES
     data["versions"] = _versions()
     data["elapsed_s"] = time.perf_counter() - t0
@@ -339,6 +362,13 @@ def verdict(data: dict, speed: float) -> list[tuple[str, str, str, str]]:
                         "pass" if m > 0 else "fail"))
     if rec is not None:
         out.append(("Which support is best?", rec["short"], rec["details"], ""))
+    nl = data.get("nonlinear_check")
+    if nl is not None:
+        bad = [f'{p["speed_Hz"]:.4g} Hz' for p in nl["points"] if not p["agrees"]]
+        out.append(("Does the linear model hold?", "Yes" if not bad else "No",
+                    "at every speed of the nonlinear check." if not bad else
+                    f"at {', '.join(bad)} (see the nonlinear check).",
+                    "pass" if not bad else "advice"))
     passed = chk["passed"]
     advice = sum(r["status"] == "advice" for r in chk["rules"])
     out.append(("Design rules:", "pass" if passed else "FAIL", f"({advice} advice).",
@@ -460,6 +490,54 @@ def _recommendation_section(report: Report) -> str:
             f'eigvalsh) covers {scope}.</p></section>')
 
 
+def _um(v) -> str:
+    return "–" if v is None else f"{v * 1e6:.3g}"
+
+
+def _nonlinear_section(report: Report) -> str:
+    nl = report.data.get("nonlinear_check")
+    if nl is None:
+        return ""
+    rows = []
+    for p in nl["points"]:
+        runs, h = p["runs"], p["min_film_thickness"]
+        per = p["periodicity"].get("nonlinear")
+        rows.append(
+            f'<tr><td class="num">{p["speed_Hz"]:.4g}</td>'
+            f'<td class="num">{_um(runs.get("linear", {}).get("amplitude"))}</td>'
+            f'<td class="num">{_um(runs.get("nonlinear", {}).get("amplitude"))}</td>'
+            f'<td class="num">{_num(p["amplitude_ratio"], ".3f")}</td>'
+            f'<td class="num">{_num(None if p["other_content"] is None else 100 * p["other_content"], ".2g")}</td>'
+            f'<td class="num">{_num(None if p["center_shift"] is None else 100 * p["center_shift"], ".2g")}</td>'
+            f'<td class="num">{_um(h.get("linear"))} / {_um(h.get("nonlinear"))}</td>'
+            f'<td class="num">{_num(per, ".1e")}</td>'
+            f'<td class="{"pass" if p["agrees"] else "advice"}">'
+            f'{"holds" if p["agrees"] else "differs"}</td><td>{_e(p["finding"])}</td></tr>')
+    first = nl["points"][0]
+    head = ("<tr><th>speed [Hz]</th><th>linear orbit [µm]</th><th>nonlinear orbit [µm]</th>"
+            "<th>ratio</th><th>other than ±1x [% of 1x]</th><th>centre shift [% of c]</th>"
+            "<th>min. film, linear / nonlinear [µm]</th><th>periodicity</th>"
+            "<th>linear model</th><th>finding</th></tr>")
+    return ('<section id="nonlinear"><h2>Nonlinear check</h2>'
+            f'<p>The flexible rotor on its oil bearings, integrated for {nl["duration"]:g} s '
+            'at each speed with the eight film coefficients (linear) and with the Reynolds '
+            'equation solved at the journals\' positions and velocities at every step '
+            '(nonlinear), both from the linear steady orbit. Orbits over the last '
+            f'{first["revolutions"]} revolutions at node {first["node"] + 1}; orbit size is '
+            'the largest distance from the orbit\'s centre; periodicity is the change of '
+            'the nonlinear orbit over its last revolution (0: settled). The linear model '
+            f'holds where the sizes agree within {100 * nl["tolerance"]:g} %, the nonlinear '
+            f'orbit has less than {100 * nl["tolerance"]:g} % of its 1x component elsewhere '
+            'in its full spectrum, the linear orbit stays inside the bore and no journal '
+            'touched it. Computed in '
+            f'{nl["elapsed"]:.0f} s.</p>'
+            f'<table>{head}{"".join(rows)}</table>'
+            + _figure(report, "nonlinear", "Orbits (linear solid, nonlinear dashed; the bore "
+                      "where the journal would touch it) and their full spectra (forward "
+                      "whirl positive), one row per speed")
+            + "</section>")
+
+
 def _notes_section(report: Report) -> str:
     d = report.data
     warn = "".join(f"<li>{_e(w)}</li>" for w in d["warnings"])
@@ -476,7 +554,7 @@ def _page(report: Report) -> str:
     body = "".join([_verdict(report), _design_section(report), _film_section(report),
                     _threshold_section(report), _map_section(report),
                     _rules_section(report), _recommendation_section(report),
-                    _notes_section(report)])
+                    _nonlinear_section(report), _notes_section(report)])
     return ('<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">'
             '<meta http-equiv="Content-Security-Policy" content="default-src \'none\'; '
             'img-src data:; style-src \'unsafe-inline\'">'

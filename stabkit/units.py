@@ -67,7 +67,7 @@ UNITS: dict[str, tuple[float, Dims]] = {
     # force
     "mN": (1e-3, _N), "N": (1.0, _N), "kN": (1e3, _N),
     # pressure
-    "Pa": (1.0, _PA), "kPa": (1e3, _PA), "MPa": (1e6, _PA), "bar": (1e5, _PA),
+    "Pa": (1.0, _PA), "kPa": (1e3, _PA), "MPa": (1e6, _PA), "GPa": (1e9, _PA), "bar": (1e5, _PA),
     "mPa": (1e-3, _PA), "uPa": (1e-6, _PA), "µPa": (1e-6, _PA), "μPa": (1e-6, _PA),
     # dynamic viscosity (poise, centipoise)
     "P": (0.1, _PA_S), "cP": (1e-3, _PA_S),

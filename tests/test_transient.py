@@ -16,12 +16,11 @@ from stabkit import (
     InputError,
     JournalBearing,
 )
+from stabkit.errors import JournalContact
 from stabkit.examples import viana2022
 from stabkit.fe import Disk, FERotor
-from stabkit.film.incompressible import equilibrium
+from stabkit.film.incompressible import equilibrium, minimum_film_thickness
 from stabkit.spectrum import plot_comparison
-from stabkit.errors import JournalContact
-from stabkit.film.incompressible import minimum_film_thickness
 from stabkit.transient import (
     CONTACT_LIMIT,
     LinearSupport,
