@@ -44,7 +44,8 @@ _STATUS_MARK = {"pass": "pass", "advice": "ADVICE", "fail": "FAIL", "off": "off"
 
 def bundled_example(name: str = "spindle") -> Path:
     """Path of a design bundled in ``stabkit/examples`` (``spindle``, ``spindle_film_given``,
-    ``rule_violation``, ``invalid``, ``oil_two_axial_groove``, ``lobed_elliptical``)."""
+    ``rule_violation``, ``invalid``, ``oil_two_axial_groove``, ``lobed_elliptical``,
+    ``viana2022``)."""
     path = resources.files("stabkit.examples") / f"{name}.toml"
     if not path.is_file():
         raise InputError(f"no bundled example \"{name}\".")

@@ -889,7 +889,7 @@ def _section(name: str) -> Section:
 
 def _check_sections(data: dict) -> None:
     """Unknown, malformed and missing sections; one of two alternatives ([rotor] or
-    [shaft], [film] or [bearing]); a [bearing] with [shaft]; sections that need another
+    [shaft], [film] or [bearing]); a [bearing] with [shaft], [film] or [bush] not; sections that need another
     ([lubricant] with [bearing], [bush] with [support], [[disk]] with [shaft])."""
     names = [s.name for s in SECTIONS]
     for name, table in data.items():
@@ -910,6 +910,10 @@ def _check_sections(data: dict) -> None:
         raise InputError("film: [film] is given with [shaft]; a flexible rotor needs its "
                          "bearing film solved, so give [bearing] and an oil [lubricant] "
                          "instead of the film coefficients.")
+    if "shaft" in data and "bush" in data:
+        raise InputError("bush: [bush] is given with [shaft]; a flexible rotor is rigidly "
+                         "mounted in its bearings (its time integration has no bush), so "
+                         "leave out [bush] and [support].")
     if "shaft" in data and "bearing" not in data:
         raise InputError("[bearing]: required section is missing with [shaft]; a flexible "
                          "rotor needs a journal bearing whose film is solved, give [bearing] "

@@ -71,7 +71,7 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -723,7 +723,7 @@ class FERotor:
         return FEModes(self, omega, modes, w, bearing_nodes, self._nodes(pinned, "pinned"),
                        self._nodes(clamped, "clamped"))
 
-    def campbell(self, speeds, bearings: Sequence[LinearBearing] = (),
+    def campbell(self, speeds, bearings: Sequence[LinearBearing] | Callable = (),
                  pinned: Sequence[int] = (), clamped: Sequence[int] = (),
                  count: int = 8) -> FECampbell:
         """The ``count`` oscillating modes of lowest natural frequency at each speed.
@@ -732,8 +732,11 @@ class FERotor:
         ----------
         speeds : array_like
             Increasing, non-negative speeds [rad/s].
-        bearings, pinned, clamped
-            Supports, as for :meth:`modes` (constant over speed).
+        bearings : sequence of LinearBearing, or callable
+            Springs and dampers, as for :meth:`modes`, or a function speed [rad/s] ->
+            bearings for films that change with speed.
+        pinned, clamped
+            Constraints, as for :meth:`modes`.
         count : int
             Number of modes kept at each speed (NaN where fewer oscillate).
 
@@ -751,7 +754,8 @@ class FERotor:
         s = np.full((w.size, count), np.nan + 0j)
         whirl = np.full((w.size, count), "none", dtype=object)
         for i, speed in enumerate(w):
-            osc = [m for m in self.modes(speed, bearings, pinned, clamped).modes
+            at = bearings(speed) if callable(bearings) else bearings
+            osc = [m for m in self.modes(speed, at, pinned, clamped).modes
                    if m.mode.whirl != "none"][:count]
             s[i, :len(osc)] = [m.mode.eigenvalue for m in osc]
             whirl[i, :len(osc)] = [m.mode.whirl for m in osc]
@@ -1075,7 +1079,8 @@ class FECampbell:
         damping, root locus)."""
         return CampbellDiagram(self.speeds, self.eigenvalues)
 
-    def critical_speeds(self, whirl: str = "forward") -> np.ndarray:
+    def critical_speeds(self, whirl: str = "forward",
+                        damping_ratio_max: float | None = None) -> np.ndarray:
         """Speeds at which a mode's damped frequency equals the speed (1x) [rad/s].
 
         Found by linear interpolation between the speeds where f - Omega changes sign, on a
@@ -1085,11 +1090,19 @@ class FECampbell:
         ----------
         whirl : {"forward", "backward"}
             Whirl direction of the modes.
+        damping_ratio_max : float, optional
+            Keep only crossings of modes whose damping ratio is below this at both ends
+            (e.g. 0.2: an amplification factor 1 / (2 zeta) of at least 2.5, below which
+            API 684 counts a mode as critically damped); all by default.
         """
         if whirl not in ("forward", "backward"):
             raise InputError(f"whirl must be 'forward' or 'backward', got {whirl!r}.")
         d = self.eigenvalues.imag - self.speeds[:, None]
         same = (self.whirl[:-1] == whirl) & (self.whirl[1:] == whirl)
+        if damping_ratio_max is not None:
+            zeta = -self.eigenvalues.real / np.abs(self.eigenvalues)
+            light = np.where(np.isfinite(zeta), zeta, np.inf) < damping_ratio_max
+            same &= light[:-1] & light[1:]
         i, k = np.nonzero(same & (np.sign(d[:-1]) != np.sign(d[1:])))
         w0, w1 = self.speeds[i], self.speeds[i + 1]
         return np.sort(w0 - d[i, k] * (w1 - w0) / (d[i + 1, k] - d[i, k]))

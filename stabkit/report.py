@@ -129,18 +129,12 @@ class Report:
 
 # --------------------------------------------------------------------------- computing
 
-def _film_table(design: Design, system) -> dict | None:
-    """Film coefficients at every speed solved (the threshold search's cache)."""
-    films = sorted(system.cache.films.items()) if system is not None else []
-    if not films:
-        return None
-    rows = []
-    for w, (f, _) in films:
-        rows.append({"speed_rpm": w * _RPM, "k_direct": f.k_direct, "k_cross": f.k_cross,
-                     "c_direct": f.c_direct, "c_cross": f.c_cross,
-                     "kappa": f.k_cross / f.k_direct})
-    return {"whirl_ratio": system.whirl_ratio if design.bearing.is_gas else None,
-            "rows": rows}
+def _film_table(films, whirl_ratio: float | None = None) -> dict | None:
+    """Film coefficients at every speed solved: (speed [rad/s], FilmCoefficients) pairs."""
+    rows = [{"speed_rpm": w * _RPM, "k_direct": f.k_direct, "k_cross": f.k_cross,
+             "c_direct": f.c_direct, "c_cross": f.c_cross, "kappa": f.k_cross / f.k_direct}
+            for w, f in sorted(films, key=lambda p: p[0])]
+    return {"whirl_ratio": whirl_ratio, "rows": rows} if rows else None
 
 
 def _film_figure(table: dict):
@@ -181,6 +175,16 @@ def _warnings(design: Design, check: DesignCheck, speed_system) -> list[str]:
     elif design.bearing is not None:
         out.append("Oil film: laminar, isoviscous, Swift-Stieber cavitation; the solver "
                    "warns when a speed is past the laminar limit.")
+    if design.fe_rotor is not None:
+        out.append("Flexible rotor: the stability answers, the threshold and the Campbell "
+                   "diagram are those of the FE rotor on the eight coefficients of each "
+                   "bearing at its own static reaction; the design rules (the support rules, "
+                   "the rigid-support criterion and their 'stability' row) use the point-mass "
+                   "model of half the rotor mass on one film at the mean bearing load, as the "
+                   "rules are defined.")
+        out.append("Film coefficients against speed: the bearing at node "
+                   f"{design.bearing_nodes[0] + 1}, at the static equilibrium of the flexible "
+                   "rotor at each speed.")
     if not design.rigid_support:
         out.append("Support: a constant stiffness and damping; the damping of the elastomer "
                    "itself is not known unless given, and is taken as zero.")
@@ -248,6 +252,7 @@ def build_report(design: Design, speed_system=None) -> Report:
     import warnings
 
     from .cli import speed_system_from_design, system_from_design
+    from .flexible import flexible_stability
     from .rules import check_design
     from .threshold import threshold_summary
 
@@ -259,16 +264,26 @@ def build_report(design: Design, speed_system=None) -> Report:
     speed_system_used = None
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        if design.bearing is not None:
+        if design.fe_rotor is not None:
+            flexible = flexible_stability(design)
+            data["threshold"] = flexible.to_dict()
+            figures["campbell"] = _png(flexible.plot().figure)
+            figures["root_locus"] = _png(flexible.diagram.root_locus().plot().figure)
+            first = design.bearing_nodes[0]
+            data["film_table"] = _film_table(
+                [(w, flexible.system.at(w).films[first]) for w in flexible.campbell.speeds])
+        elif design.bearing is not None:
             speed_system = speed_system or speed_system_from_design(design)
             summary = threshold_summary(speed_system, design.speed, design.speed_range)
             speed_system_used = speed_system
             data["threshold"] = summary.to_dict()
             figures["campbell"] = _png(summary.campbell.plot().figure)
             figures["root_locus"] = _png(summary.campbell.root_locus().plot().figure)
-            table = _film_table(design, speed_system)
-            data["film_table"] = table
-            figures["film"] = _png(_film_figure(table))
+            data["film_table"] = _film_table(
+                [(w, f) for w, (f, _) in speed_system.cache.films.items()],
+                speed_system.whirl_ratio if design.bearing.is_gas else None)
+        if data.get("film_table"):
+            figures["film"] = _png(_film_figure(data["film_table"]))
     if check.map is not None:
         figures["map"] = _png(check.map.plot().figure)
         data["recommendation"] = _recommendation(system, design)
@@ -340,7 +355,8 @@ def verdict(data: dict, speed: float) -> list[tuple[str, str, str, str]]:
     chk, th, rec = data["check"], data.get("threshold"), data.get("recommendation")
     if th is not None:          # the frequency-dependent film where there is one
         zeta = th["design_modes"]["modes"][0]["damping_ratio"]
-        how = "with the film solved over frequency"
+        how = ("of the flexible rotor on the eight coefficients of each bearing"
+               if "critical_speeds_rpm" in th else "with the film solved over frequency")
     else:
         zeta, how = chk["zeta_design"], "with the film coefficients of the design"
     out = [("Is it stable?", "Yes" if zeta > 0 else "No",
@@ -387,6 +403,15 @@ def _design_section(report: Report) -> str:
     d = report.design
     rows = [("rotor mass", f"{d.rotor_mass * 1e3:.4g} g on {d.bearings} bearing(s)"),
             ("speed", f"{d.speed * _RPM:,.0f} rpm")]
+    if d.fe_rotor is not None:
+        sh = d.fe_rotor.shaft
+        rows.append(("flexible rotor", (
+            f"{sh.n_elements} Timoshenko elements, {(sh.nodes[-1] - sh.nodes[0]) * 1e3:.4g} "
+            f"mm long, {sh.outer_diameter.max() * 1e3:.4g} mm diameter; "
+            f"{len(d.fe_rotor.disks)} disk(s); bearings at nodes "
+            f"{d.bearing_nodes[0] + 1} and {d.bearing_nodes[1] + 1} (from 1), each under "
+            f"its own static reaction; the point-mass rows below use half the rotor mass "
+            f"and the mean bearing load {d.load:.4g} N")))
     if d.bearing is not None:
         g = d.bearing.geometry
         rows += [("bearing", f"{_e(d.bearing_type or g.name)}: L = {g.length * 1e3:.4g} mm, "
@@ -436,9 +461,15 @@ def _threshold_section(report: Report) -> str:
         return ('<section id="threshold"><h2>Threshold speed</h2><p>No threshold speed: '
                 'the design gives film coefficients at one speed only; give a [bearing] '
                 'for a speed sweep.</p></section>')
-    rows = [("design speed", f'{th["design_speed_rpm"]:,.0f} rpm'),
+    rows = [("model", _e(th.get("model", "rotor (point mass), bush and support on the "
+                                            "film solved at each speed"))),
+            ("design speed", f'{th["design_speed_rpm"]:,.0f} rpm'),
             ("speeds searched", f'{th["speed_range_rpm"][0]:,.0f} to '
                                 f'{th["speed_range_rpm"][1]:,.0f} rpm')]
+    if "critical_speeds_rpm" in th:
+        crit = th["critical_speeds_rpm"]
+        rows.append(("critical speeds (forward, amplification factor >= 2.5)",
+                     ", ".join(f"{v:,.0f} rpm ({v / 60:.4g} Hz)" for v in crit) or "none"))
     if th["onset_speed_rpm"] is None:
         rows += [("onset speed", "none in the range"),
                  ("margin", f'more than {100 * th["margin"]:.1f} %')]

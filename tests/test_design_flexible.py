@@ -132,7 +132,7 @@ def test_example_bearing_and_nonlinear_check(example):
         == pytest.approx((0.020, 0.031, 90e-6), rel=1e-12)
     assert example.speed == pytest.approx(2 * math.pi * 35)
     assert example.nonlinear == NonlinearCheckSettings(
-        (2 * math.pi * 35, 2 * math.pi * 60), 1.0, 10, 2, TRANSIENT_GRID)
+        (2 * math.pi * 35, 2 * math.pi * 60), 1.5, 10, 2, TRANSIENT_GRID)
 
 
 def test_example_transient_model(example):
@@ -204,6 +204,9 @@ BAD = [
      "[rotor], or a flexible rotor in [shaft]"),
     ("shaft with film", edited(BEARING, FILM), "film", "[bearing]"),
     ("shaft without bearing", edited(BEARING, ""), "[bearing]", "[shaft]"),
+    ("shaft with bush", edited("[nonlinear_check]", '[bush]\nmass = "1 g"\n\n[support]\n'
+                                'stiffness = "1 N/um"\ndamping = "1 N s/m"\n\n'
+                                '[nonlinear_check]'), "bush", "rigidly mounted"),
     ("load with shaft", edited('speed = "35 Hz"\n', 'speed = "35 Hz"\nload = "100 N"\n'),
      "operating.load", "not used with [shaft]"),
     ("load angle with shaft", edited('speed = "35 Hz"\n', 'speed = "35 Hz"\n'

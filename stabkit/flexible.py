@@ -1,0 +1,260 @@
+"""Stability of a flexible rotor on its oil films over speed: modes, Campbell diagram and
+threshold speed of the FE rotor on the eight coefficients of each bearing.
+
+At each speed the films are linearised at the static equilibrium of the FE rotor in them
+(:meth:`TransientModel.equilibrium`: the two bearings carry the reactions of the rotor
+pinned at its bearings, each journal at its own equilibrium), on the bearing's own grid.
+The modes are those of M q'' + (C + Omega G + C_f) q' + (K + K_f) q = 0
+(:meth:`FERotor.modes`); the threshold is the lowest speed at which the python-control
+model of the rotor on its film blocks (:func:`stabkit.fe.fe_rotor_bearing_model`) has an
+eigenvalue in the right half-plane (:func:`stabkit.stability.threshold_speed`: a grid to
+bracket it, then Brent's method). The films of every speed are solved once and kept.
+
+References
+----------
+.. [1] C. A. A. Viana, D. S. Alves, T. H. Machado, "Linear and nonlinear performance analysis
+   of hydrodynamic journal bearings with different geometries", Appl. Sci. 12 (2022) 3215,
+   sections 2.2-2.3 (the FE rotor on its bearings' eight coefficients).
+.. [2] M. I. Friswell, J. E. T. Penny, S. D. Garvey, A. W. Lees, Dynamics of Rotating
+   Machines, Cambridge University Press (2010), sections 5.8-5.9 (Campbell diagrams and
+   stability of FE rotors on fluid bearings).
+.. [3] API Standard Paragraphs Rotordynamic Tutorial, API RP 684, 2nd ed. (2005): the
+   amplification factor and critically damped modes (AF < 2.5).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .campbell import CampbellDiagram
+from .errors import InputError
+from .errors import positive as _positive
+from .fe import FECampbell, FEMode, FEModes, FERotor, LinearBearing, fe_rotor_bearing_model
+from .film.coefficients import FilmCoefficients
+from .film.incompressible import _one_blas_thread
+from .progress import progress
+from .stability import ThresholdSpeed, threshold_speed
+
+__all__ = ["FlexibleRotorSystem", "FlexibleSpeedSystem", "FlexibleStability",
+           "flexible_stability"]
+
+_RPM = 30 / np.pi
+_CRITICALLY_DAMPED = 0.2
+"""Damping ratio above which a mode's amplification factor 1 / (2 zeta) is below 2.5, the
+limit under which API 684 counts it as critically damped (no critical speed)."""
+
+
+@dataclass(frozen=True, eq=False)
+class FlexibleRotorSystem:
+    """An FE rotor on linearised films at one speed.
+
+    Attributes
+    ----------
+    rotor : FERotor
+        The rotor.
+    speed : float
+        Shaft speed [rad/s].
+    films : dict of int to FilmCoefficients
+        The film of each bearing node at its static equilibrium.
+    """
+
+    rotor: FERotor
+    speed: float
+    films: dict[int, FilmCoefficients]
+
+    @property
+    def bearings(self) -> list[LinearBearing]:
+        """The films as springs and dampers at their nodes."""
+        return [LinearBearing.from_film(j, f) for j, f in self.films.items()]
+
+    def model(self):
+        """The python-control model of the rotor on its film blocks
+        (:func:`~stabkit.fe.fe_rotor_bearing_model`)."""
+        return fe_rotor_bearing_model(self.rotor, self.speed, self.films)
+
+    def modes(self) -> FEModes:
+        """The rotor's modes on the films (:meth:`FERotor.modes`)."""
+        return self.rotor.modes(self.speed, bearings=self.bearings)
+
+
+@dataclass(eq=False)
+class FlexibleSpeedSystem:
+    """The flexible rotor of a design at any speed, its films solved once per speed.
+
+    Parameters
+    ----------
+    design : Design
+        A design with ``[shaft]``.
+    films : dict
+        Speed [rad/s] -> films by bearing node (the cache; filled as speeds are asked for).
+    """
+
+    design: object
+    films: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if getattr(self.design, "fe_rotor", None) is None:
+            raise InputError("[shaft]: the design has no flexible rotor; describe it in "
+                             "[shaft] instead of [rotor].")
+
+    def at(self, speed: float) -> FlexibleRotorSystem:
+        """The rotor on its films at ``speed`` [rad/s]."""
+        w = _positive("speed", speed, "rad/s")
+        if w not in self.films:
+            model = self.design.transient_model(w, grid=self.design.bearing.grid)
+            self.films[w] = dict(model.equilibrium().films)
+        return FlexibleRotorSystem(self.design.fe_rotor, w, self.films[w])
+
+
+@dataclass(frozen=True, eq=False)
+class FlexibleStability:
+    """Is the flexible rotor stable at its speed, and how far is it from the threshold?
+
+    Attributes
+    ----------
+    design_speed : float
+        Operating speed [rad/s].
+    speed_range : (float, float)
+        Speeds searched [rad/s].
+    threshold : ThresholdSpeed
+        Onset of instability in the range (``stable_range`` when there is none).
+    design_modes : FEModes
+        Modes at the design speed.
+    campbell : FECampbell
+        The lowest modes against speed, the films at each speed's equilibrium.
+    system : FlexibleSpeedSystem
+        The rotor over speed, with the films solved.
+    elapsed : float
+        Wall time [s].
+    """
+
+    design_speed: float
+    speed_range: tuple[float, float]
+    threshold: ThresholdSpeed
+    design_modes: FEModes
+    campbell: FECampbell
+    system: FlexibleSpeedSystem
+    elapsed: float
+
+    @property
+    def least_stable(self) -> FEMode:
+        """The mode of least damping ratio at the design speed."""
+        return min(self.design_modes.modes, key=lambda m: m.mode.damping_ratio)
+
+    @property
+    def margin(self) -> float:
+        """(onset speed - design speed) / design speed [-]; a lower bound (hi / design - 1)
+        when no onset was found up to the top of the range."""
+        onset = self.speed_range[1] if self.threshold.stable_range else self.threshold.speed
+        return onset / self.design_speed - 1.0
+
+    def critical_mode(self) -> FEMode | None:
+        """The least-damped mode at the onset speed; None when there is no onset."""
+        if self.threshold.stable_range:
+            return None
+        modes = self.system.at(self.threshold.speed).modes().modes
+        return min(modes, key=lambda m: m.mode.damping_ratio)
+
+    def to_dict(self) -> dict:
+        """Plain-Python form for JSON, with the keys of
+        :meth:`stabkit.threshold.ThresholdSummary.to_dict` (speeds in rpm, frequencies in
+        Hz) and the critical speeds."""
+        th, crit = self.threshold, self.critical_mode()
+        modes = sorted(self.design_modes.modes, key=lambda m: m.mode.damping_ratio)
+        return {
+            "model": "flexible rotor (FE) on the eight coefficients of each bearing",
+            "design_speed_rpm": self.design_speed * _RPM,
+            "speed_range_rpm": [v * _RPM for v in self.speed_range],
+            "onset_speed_rpm": None if th.stable_range else th.speed * _RPM,
+            "whirl_frequency_Hz": None if th.stable_range else th.whirl_freq / (2 * np.pi),
+            "whirl_ratio": None if th.stable_range else th.whirl_ratio,
+            "critical_mode": None if crit is None else {
+                "frequency_Hz": crit.frequency, "whirl": crit.mode.whirl,
+                "description": _describe(crit)},
+            "margin": self.margin, "margin_is_lower_bound": th.stable_range,
+            "stable_at_design_speed": self.least_stable.mode.damping_ratio > 0,
+            "design_modes": {"modes": [{"frequency_Hz": m.frequency,
+                                        "damping_ratio": m.mode.damping_ratio,
+                                        "log_decrement": m.mode.log_decrement,
+                                        "whirl": m.mode.whirl} for m in modes]},
+            "critical_speeds_rpm": (self.critical_speeds * _RPM).tolist(),
+            "campbell": self.campbell.to_dict(), "elapsed_s": self.elapsed,
+        }
+
+    @property
+    def critical_speeds(self) -> np.ndarray:
+        """Forward critical speeds of the modes that are not critically damped
+        (amplification factor 1 / (2 zeta) >= 2.5, API 684) [rad/s]."""
+        return self.campbell.critical_speeds("forward", damping_ratio_max=_CRITICALLY_DAMPED)
+
+    @property
+    def diagram(self) -> CampbellDiagram:
+        """The Campbell diagram coloured by damping, with the onset marked."""
+        return CampbellDiagram(self.campbell.speeds, self.campbell.eigenvalues,
+                               self.threshold)
+
+    def plot(self, ax=None):
+        """Campbell diagram coloured by the logarithmic decrement, the onset marked.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        ax = self.diagram.plot(ax)
+        ax.set_title("Campbell diagram of the flexible rotor on its films")
+        return ax
+
+
+def _describe(mode: FEMode) -> str:
+    """'forward whirl at 35.1 Hz, largest at node 7' (nodes from 1, as in the design)."""
+    amp = np.hypot(np.abs(mode.shape[:, 0]), np.abs(mode.shape[:, 1]))
+    return (f"{mode.mode.whirl} whirl of the flexible rotor at {mode.frequency:.4g} Hz, "
+            f"largest at node {int(np.argmax(amp)) + 1}")
+
+
+def flexible_stability(design, speed_range=None, points: int = 8,
+                       campbell_points: int = 25, count: int = 8) -> FlexibleStability:
+    """Onset speed, whirl frequency, critical mode and margin of a flexible rotor.
+
+    Parameters
+    ----------
+    design : Design
+        A design with ``[shaft]``.
+    speed_range : (float, float), optional
+        Speeds to search [rad/s]; ``operating.speed_range``, or 0.05 to 3 times the design
+        speed.
+    points : int
+        Starting grid of the threshold search.
+    campbell_points : int
+        Speeds of the Campbell diagram (linearly spaced, with the design speed and the
+        onset added).
+    count : int
+        Modes of lowest natural frequency in the Campbell diagram.
+
+    Returns
+    -------
+    FlexibleStability
+    """
+    t0 = time.perf_counter()
+    system = FlexibleSpeedSystem(design)
+    w = design.speed
+    if speed_range is None:
+        speed_range = design.speed_range or (0.05 * w, 3.0 * w)
+    lo, hi = (float(v) for v in speed_range)
+    if int(campbell_points) != campbell_points or campbell_points < 2:
+        raise InputError(f"campbell_points must be an integer >= 2, got {campbell_points}.")
+    with _one_blas_thread():            # small dense eigenproblems: one thread is fastest
+        onset = threshold_speed(system.at, (lo, hi), points=points)
+        extra = [w] + ([] if onset.stable_range else [onset.speed])
+        speeds = np.unique(np.concatenate([np.linspace(lo, hi, int(campbell_points)),
+                                           extra]))
+        for s in progress(speeds, "films over speed"):
+            system.at(s)
+        campbell = design.fe_rotor.campbell(speeds, lambda s: system.at(s).bearings,
+                                            count=count)
+        modes = system.at(w).modes()
+    return FlexibleStability(w, (lo, hi), onset, modes, campbell, system,
+                             time.perf_counter() - t0)

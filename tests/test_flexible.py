@@ -1,0 +1,100 @@
+"""Stability of the flexible rotor over speed (stabkit.flexible) and the report of the
+bundled flexible rotor, on a coarse film grid: the threshold found on the python-control
+model against the FE modes of the assembled matrices, the critical speed, the report's
+flexible-rotor answers and its nonlinear check section."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from stabkit import InputError
+from stabkit.cli import bundled_example, main
+from stabkit.design import load_design, parse_design
+from stabkit.flexible import flexible_stability
+
+
+def fast_rotor(folder=None, nonlinear=True):
+    """The bundled Viana et al. rotor on a 48 x 6 film grid, with a short nonlinear check
+    at 60 Hz (well damped there, so 0.3 s settle it); written to ``folder`` or parsed."""
+    text = bundled_example("viana2022").read_text()
+    text = text.replace("preload = 0.25", "preload = 0.25\ngrid = [48, 6]")
+    text = text.replace('speeds = ["35 Hz", "60 Hz"]', 'speeds = ["60 Hz"]')
+    text = text.replace('duration = "1.5 s"', 'duration = "0.3 s"\nrevolutions = 6')
+    if not nonlinear:
+        text = text[:text.index("[nonlinear_check]")]
+    if folder is None:
+        return parse_design(text)
+    path = folder / "rotor.toml"
+    path.write_text(text)
+    return path
+
+
+@pytest.fixture(scope="module")
+def stability():
+    return flexible_stability(fast_rotor(nonlinear=False), campbell_points=6)
+
+
+def test_onset_found_on_the_control_model_is_neutral_in_the_fe_modes(stability):
+    """At the onset found by Brent's method on the python-control model of the rotor on its
+    film blocks, the modes of the assembled M, C + Omega G, K with the films added have a
+    neutral mode (damping ratio 0 to 1e-6) at the whirl frequency found, a forward whirl
+    near the first bending frequency (oil whip); below it every mode is damped."""
+    th = stability.threshold
+    assert not th.stable_range
+    modes = stability.system.at(th.speed).modes().modes
+    neutral = min(modes, key=lambda m: abs(m.mode.damping_ratio))
+    assert abs(neutral.mode.damping_ratio) < 1e-6
+    assert neutral.mode.damped_freq == pytest.approx(th.whirl_freq, rel=1e-6)
+    assert neutral.mode.whirl == "forward"
+    below = stability.system.at(0.95 * th.speed).modes().modes
+    assert min(m.mode.damping_ratio for m in below) > 0
+    assert stability.margin == pytest.approx(th.speed / stability.design_speed - 1)
+
+
+def test_control_model_and_fe_modes_agree_at_the_design_speed(stability):
+    s = stability.system.at(stability.design_speed)
+    a = np.sort_complex(np.linalg.eigvals(np.asarray(s.model().A)))
+    b = np.sort_complex(s.modes().eigenvalues)
+    np.testing.assert_allclose(a, b, rtol=1e-7, atol=1e-6 * np.abs(b).max())
+
+
+def test_critical_speed_is_the_first_bending_mode(stability):
+    """One forward critical speed in the range once critically damped modes (the journals
+    moving in their films, damping ratio near 0.9) are left out: the first bending mode,
+    between 34 and 37 Hz on this grid (35.0 Hz on the default grid, docs/validation.md)."""
+    crit = stability.critical_speeds / (2 * math.pi)
+    assert crit.size == 1 and 34.0 < crit[0] < 37.0
+    assert stability.campbell.critical_speeds().size > crit.size
+    d = stability.to_dict()
+    assert d["critical_speeds_rpm"] == pytest.approx([crit[0] * 60])
+    assert d["design_modes"]["modes"][0]["damping_ratio"] == pytest.approx(
+        stability.least_stable.mode.damping_ratio)
+    json.dumps(d)
+    assert stability.plot().figure is not None
+
+
+def test_point_mass_design_has_no_flexible_rotor():
+    with pytest.raises(InputError, match=r"^\[shaft\]"):
+        flexible_stability(load_design(bundled_example("spindle")))
+
+
+def test_report_of_the_flexible_rotor(tmp_path):
+    """The report answers from the flexible rotor and has the nonlinear check: its
+    numbers in the JSON, its table and figure in the page, its answer on the first
+    screen."""
+    out = tmp_path / "out"
+    assert main(["--quiet", "report", str(fast_rotor(tmp_path)), "-o", str(out)]) == 0
+    data = json.loads((out / "report.json").read_text())
+    th, nl = data["threshold"], data["nonlinear_check"]
+    assert th["model"].startswith("flexible rotor")
+    assert th["design_modes"]["modes"][0]["damping_ratio"] < 0.02     # first bending mode
+    point = nl["points"][0]
+    assert point["speed_Hz"] == pytest.approx(60.0) and not point["contact"]
+    assert point["agrees"] and point["periodicity"]["nonlinear"] < 0.01
+    assert set(point["runs"]) == {"linear", "nonlinear"}
+    page = (out / "report.html").read_text()
+    assert 'id="nonlinear"' in page and 'id="fig-nonlinear"' in page
+    assert "Does the linear model hold?" in page
+    assert any("point-mass model" in w for w in data["warnings"])
