@@ -277,16 +277,23 @@ def _report(design: Design, folder: Path) -> int:
 
 
 def _threshold(design: Design, folder: Path, as_json: bool) -> int:
+    from .flexible import flexible_stability
     from .threshold import threshold_summary
 
     if not folder.is_dir():
         raise InputError(f"output folder {folder} does not exist.")
-    summary = threshold_summary(speed_system_from_design(design), design.speed,
-                                design.speed_range)
     import matplotlib
     matplotlib.use("Agg")
-    figures = {"campbell.png": summary.campbell.plot(),
-               "root_locus.png": summary.campbell.root_locus().plot()}
+    if design.fe_rotor is not None:
+        summary = flexible_stability(design)
+        diagram = summary.diagram
+        figures = {"campbell.png": summary.plot()}
+    else:
+        summary = threshold_summary(speed_system_from_design(design), design.speed,
+                                    design.speed_range)
+        diagram = summary.campbell
+        figures = {"campbell.png": diagram.plot()}
+    figures["root_locus.png"] = diagram.root_locus().plot()
     for name, ax in figures.items():
         ax.figure.suptitle(design.name, fontsize=9)
         _write_atomic(ax.figure, folder / name)

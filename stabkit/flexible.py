@@ -151,6 +151,37 @@ class FlexibleStability:
         onset = self.speed_range[1] if self.threshold.stable_range else self.threshold.speed
         return onset / self.design_speed - 1.0
 
+    @property
+    def stable_at_design_speed(self) -> bool:
+        """True when every mode is damped at the design speed."""
+        return self.least_stable.mode.damping_ratio > 0
+
+    def lines(self) -> list[str]:
+        """The summary as text lines (as :meth:`ThresholdSummary.lines`)."""
+        th, rpm = self.threshold, _RPM
+        crit = self.critical_speeds
+        out = [f"flexible rotor on the eight coefficients of each bearing; design speed: "
+               f"{self.design_speed * rpm:,.0f} rpm; searched {self.speed_range[0] * rpm:,.0f} "
+               f"to {self.speed_range[1] * rpm:,.0f} rpm",
+               "critical speeds: " + (", ".join(f"{w * rpm:,.0f} rpm ({w / (2 * np.pi):.4g} "
+                                                f"Hz)" for w in crit) or "none")]
+        if th.stable_range:
+            out += [f"onset speed: none in the range (stable up to "
+                    f"{self.speed_range[1] * rpm:,.0f} rpm)",
+                    f"margin: more than {100 * self.margin:.1f} % above the design speed"]
+        else:
+            word = "above" if self.margin >= 0 else "BELOW"
+            out += [f"onset speed: {th.speed * rpm:,.0f} rpm",
+                    f"whirl frequency: {th.whirl_freq / (2 * np.pi):,.1f} Hz "
+                    f"({th.whirl_ratio:.3f} x speed)",
+                    f"critical mode: {_describe(self.critical_mode())}",
+                    f"margin: onset {abs(100 * self.margin):.1f} % {word} the design speed"]
+        m = self.least_stable
+        out.append(f"at the design speed: least-stable mode {m.mode.whirl} whirl at "
+                   f"{m.frequency:.5g} Hz, damping ratio {m.mode.damping_ratio:.4g}; "
+                   + ("stable" if self.stable_at_design_speed else "UNSTABLE"))
+        return out
+
     def critical_mode(self) -> FEMode | None:
         """The least-damped mode at the onset speed; None when there is no onset."""
         if self.threshold.stable_range:
@@ -175,7 +206,7 @@ class FlexibleStability:
                 "frequency_Hz": crit.frequency, "whirl": crit.mode.whirl,
                 "description": _describe(crit)},
             "margin": self.margin, "margin_is_lower_bound": th.stable_range,
-            "stable_at_design_speed": self.least_stable.mode.damping_ratio > 0,
+            "stable_at_design_speed": self.stable_at_design_speed,
             "design_modes": {"modes": [{"frequency_Hz": m.frequency,
                                         "damping_ratio": m.mode.damping_ratio,
                                         "log_decrement": m.mode.log_decrement,

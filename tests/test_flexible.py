@@ -98,3 +98,12 @@ def test_report_of_the_flexible_rotor(tmp_path):
     assert 'id="nonlinear"' in page and 'id="fig-nonlinear"' in page
     assert "Does the linear model hold?" in page
     assert any("point-mass model" in w for w in data["warnings"])
+
+
+def test_threshold_command_on_the_flexible_rotor(tmp_path, capsys):
+    path = fast_rotor(tmp_path, nonlinear=False)
+    assert main(["--quiet", "threshold", str(path), "-o", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "flexible rotor on the eight coefficients" in out and "critical speeds: " in out
+    assert (tmp_path / "campbell.png").stat().st_size > 1000
+    assert (tmp_path / "root_locus.png").stat().st_size > 1000
