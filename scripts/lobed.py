@@ -4,7 +4,9 @@ The rotor of :mod:`stabkit.examples.viana2022` (FE shaft, disk, journal sleeves)
 elliptical or three-lobe bearings, preload 0.25 and 0.8, at 15, 30, 35, 45 and 60 Hz: the
 first critical speed, the Sommerfeld numbers, the orbits at bearing 1 (the paper's Figs.
 5 to 8) and the full-spectrum peaks of the linear and nonlinear models against the paper's
-Tables 1 to 4 (tests/data/viana2022_full_spectrum.csv). Nothing is tuned.
+Tables 1 to 4 (tests/data/viana2022_full_spectrum.csv); and, from the linear model only, the
+critical speed of the alternatives the paper leaves open and the settled +1x amplitude
+against speed, which explain the 35 Hz runs. Nothing is tuned.
 
 Used by ``python scripts/make_validation.py`` (``--only-lobed`` rewrites this section).
 """
@@ -25,8 +27,16 @@ CASES = (("elliptical", 0.25, 1), ("elliptical", 0.8, 2), ("three_lobe", 0.25, 3
          ("three_lobe", 0.8, 4))
 SPEEDS = (15.0, 30.0, 35.0, 45.0, 60.0)
 ORDERS = (-3, -2, -1, 1, 2, 3)
-DURATION = 6.0         # simulated time of each run [s]; the second half is the orbit
+DURATION = 2.0          # simulated time of each run [s]; the second half is the orbit
 NODE = 2                # bearing 1 (the paper's node 3)
+PAPER_CRITICAL = 37.0   # the paper's first critical speed, "about 37 Hz" [Hz]
+PAPER_READING = (36.5, 37.5)   # "about 37 Hz" read as this interval [Hz]
+VARIANTS = {"chosen": "chosen (unequal elements, sleeves)",
+            "no_sleeves": "without the journal sleeves",
+            "equal": "18 equal elements (544 mm span), sleeves"}
+SWEEP = np.unique(np.round(np.concatenate([np.arange(12.0, 62.01, 0.5),
+                                           np.arange(33.0, 38.01, 0.025)]), 3))
+"""Speeds of the settled linear response [Hz]: 0.5 Hz steps, 0.025 Hz about the critical."""
 
 
 def paper_table() -> dict:
@@ -40,65 +50,232 @@ def paper_table() -> dict:
     return out
 
 
-def _run(args) -> dict:
-    """One case at one speed, linear and nonlinear (runs in a worker process)."""
+def _model(variant: str, kind: str, preload: float, speed: float):
+    """TransientModel of a rotor variant (:data:`VARIANTS`) on two equal bearings.
+
+    Parameters
+    ----------
+    variant : {"chosen", "no_sleeves", "equal"}
+        The rotor of :func:`stabkit.examples.viana2022.rotor`, the same without its journal
+        sleeves, or the same disk and sleeves on 18 equal elements (0.7 m; disk at node
+        index 6, bearings at 2 and 16).
+    kind, preload :
+        Bearing (:func:`stabkit.examples.viana2022.bearing`).
+    speed : float
+        Shaft speed [Hz].
+    """
     from stabkit.examples import viana2022
+    from stabkit.fe import FERotor
+    from stabkit.transient import TRANSIENT_GRID, TransientModel
+
+    if variant == "chosen":
+        return viana2022.model(kind, preload, speed_hz=speed)
+    if variant == "no_sleeves":
+        r = viana2022.rotor(sleeves=False)
+    else:
+        chosen = viana2022.rotor()
+        r = FERotor.uniform(chosen.shaft.nodes[-1], viana2022.SHAFT_DIAMETER, 18,
+                            disks=chosen.disks, alpha=chosen.alpha, beta=chosen.beta,
+                            material=viana2022.STEEL_1020)
+    b = viana2022.bearing(kind, preload)
+    return TransientModel(r, 2 * np.pi * speed, {j: b for j in viana2022.BEARING_NODES},
+                          viana2022.static_force(r), (viana2022.UNBALANCE,), TRANSIENT_GRID)
+
+
+def _forward_1x(model) -> tuple[float, float]:
+    """(-1x, +1x) amplitudes [m] of the settled linear orbit at bearing 1,
+    x + i y = X_+ e^{i w t} + X_- e^{-i w t} with x = Re(X e^{i w t}), y = Re(Y e^{i w t})."""
+    X, Y = model.harmonic_response()[NODE, :2]
+    return abs(X - 1j * Y) / 2, abs(X + 1j * Y) / 2
+
+
+def _run(args) -> dict:
+    """One case at one speed, linear and nonlinear, started on the linear steady orbit
+    (runs in a worker process)."""
     from stabkit.progress import show_progress
 
     show_progress(False)
     kind, preload, speed = args
-    model = viana2022.model(kind, preload, speed_hz=speed)
-    out = {"kind": kind, "preload": preload, "speed": speed}
-    X, Y = model.harmonic_response()[NODE, :2]   # settled linear orbit, x = Re(X e^{iwt})
-    out["harmonic"] = {-1: abs(X - 1j * Y) / 2, 1: abs(X + 1j * Y) / 2}
+    model = _model("chosen", kind, preload, speed)
+    out = {"kind": kind, "preload": preload, "speed": speed,
+           "harmonic": dict(zip((-1, 1), _forward_1x(model), strict=True))}
     for linear in (True, False):
         t0 = time.perf_counter()
-        res = model.simulate(DURATION, linear=linear)
+        res = model.simulate(DURATION, linear=linear, start="harmonic")
         orbit = res.orbit(NODE)
         name = "linear" if linear else "nonlinear"
         out[name] = {"peaks": orbit.spectrum().peaks(ORDERS),
                      "periodicity": orbit.periodicity,
-                     "x": orbit.x, "y": orbit.y, "elapsed": time.perf_counter() - t0,
-                     "steps_per_revolution": res.steps_per_revolution,
-                     "film_solves": res.film_solves}
+                     "window": orbit.time[-1] - orbit.time[0] + res.dt,
+                     "step_error": res.step_error,
+                     "x": orbit.x, "y": orbit.y, "elapsed": time.perf_counter() - t0}
     return out
 
 
-def _first_forward(f: float) -> tuple[float, float]:
-    """(first lightly damped forward whirl frequency [Hz], Sommerfeld number of bearing 1
-    [-]) of the
-    rotor on its elliptical bearings (preload 0.25) at ``f`` Hz, with the films' eight
-    coefficients at the static equilibrium."""
-    from stabkit.examples import viana2022
-
-    model = viana2022.model("elliptical", 0.25, speed_hz=f)
+def _forward_modes(model) -> np.ndarray:
+    """(frequency [Hz], damping ratio [-]) of the lightly damped forward whirl modes, by
+    frequency, with the films' eight coefficients at the static equilibrium (the strongly
+    damped forward modes, damping ratios above 0.6 here, are the journals' rigid-body
+    motions in their films)."""
     modes = model.rotor.modes(model.speed, bearings=model.linear_bearings())
-    # the lightly damped forward modes (the strongly damped ones are the rigid-body motions
-    # of the journals in their films, with damping ratios above 0.6 here)
-    forward = [m.mode.damped_freq for m in modes.modes
-               if m.mode.whirl == "forward" and m.mode.damping_ratio < 0.3]
-    load = float(np.hypot(*model.equilibrium().force[NODE]))
-    sommerfeld = viana2022.bearing("elliptical", 0.25).sommerfeld(load, model.speed)
-    return min(forward) / (2 * np.pi), sommerfeld
+    forward = np.array([(m.mode.damped_freq / (2 * np.pi), m.mode.damping_ratio)
+                        for m in modes.modes
+                        if m.mode.whirl == "forward" and m.mode.damping_ratio < 0.3])
+    return forward[np.argsort(forward[:, 0])]
 
 
-def _critical_speed() -> tuple[float, list[tuple[float, float]]]:
-    """First forward critical speed [Hz] (first forward whirl frequency equal to the
-    speed) and the Sommerfeld numbers of bearing 1 at 15 and 60 Hz."""
+def _critical(variant: str, kind: str, preload: float) -> float:
+    """First forward critical speed [Hz]: the first lightly damped forward whirl frequency
+    (:func:`_forward_modes`, coefficients at each speed's equilibrium) equal to the speed."""
     from scipy.optimize import brentq
 
-    crit = brentq(lambda f: _first_forward(f)[0] - f, 15.0, 60.0, xtol=1e-2)
-    return crit, [(f, _first_forward(f)[1]) for f in (15.0, 60.0)]
+    return brentq(lambda f: _forward_modes(_model(variant, kind, preload, f))[0, 0] - f,
+                  15.0, 60.0, xtol=1e-3)
+
+
+def _linear(args) -> dict:
+    """The linear study of one bearing (runs in a worker process): for each rotor variant
+    the critical speed, the lightly damped forward modes within 20 % of it (the first
+    bending mode, split by the bearings' anisotropy), the settled +1x amplitude at 35 Hz
+    and at the paper's ratio of 35 Hz to its critical speed (also with the critical speeds
+    of :data:`PAPER_READING`); the chosen rotor's +1x amplitude over :data:`SWEEP`."""
+    kind, preload = args
+    out = {"kind": kind, "preload": preload, "sweep": np.array(
+        [_forward_1x(_model("chosen", kind, preload, f))[1] for f in SWEEP])}
+    for variant in VARIANTS:
+        crit = _critical(variant, kind, preload)
+        same_ratio = crit * SPEEDS[2] / PAPER_CRITICAL
+        modes = _forward_modes(_model(variant, kind, preload, crit))
+        out[variant] = {"critical": crit, "modes": modes[modes[:, 0] < 1.2 * crit],
+                        "reading": [_forward_1x(_model(variant, kind, preload,
+                                                       crit * SPEEDS[2] / p))[1]
+                                    for p in PAPER_READING],
+                        "at_35": _forward_1x(_model(variant, kind, preload, SPEEDS[2]))[1],
+                        "same_ratio": same_ratio,
+                        "at_ratio": _forward_1x(_model(variant, kind, preload,
+                                                       same_ratio))[1]}
+    return out
+
+
+def _sommerfeld(f: float) -> float:
+    """Sommerfeld number of bearing 1 of the chosen rotor on its elliptical bearings
+    (preload 0.25) at ``f`` Hz, under its static reaction [-]."""
+    from stabkit.examples import viana2022
+
+    model = _model("chosen", "elliptical", 0.25, f)
+    load = float(np.hypot(*model.equilibrium().force[NODE]))
+    return viana2022.bearing("elliptical", 0.25).sommerfeld(load, model.speed)
 
 
 def _fmt(v) -> str:
     return "–" if v is None else f"{v:.3g}"
 
 
-def _ratio(ours, paper) -> str:
-    if ours is None or paper is None:
-        return "–"
-    return f"{ours / paper:.2f}"
+def _response_figure(lin: dict, paper: dict, figs_dir: Path, save) -> str:
+    """Settled linear +1x amplitude at bearing 1 against speed, one panel per bearing,
+    with the paper's linear +1x values; returns the figure's file name."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8), sharex=True, sharey=True,
+                             constrained_layout=True)
+    for ax, (kind, preload, table) in zip(axes.ravel(), CASES, strict=True):
+        r = lin[(kind, preload)]
+        crit = r["chosen"]["critical"]
+        ax.semilogy(SWEEP, r["sweep"] * 1e6, "k-", lw=1.0, label="stabkit, settled linear")
+        ax.semilogy(SWEEP * PAPER_CRITICAL / crit, r["sweep"] * 1e6, "k:", lw=1.0,
+                    label=f"stabkit, speed scaled by {PAPER_CRITICAL:g} / {crit:.1f}")
+        ax.semilogy(SPEEDS, [paper[(kind, preload, s, "linear")][1] * 1e6 for s in SPEEDS],
+                    "ro", label="paper, linear")
+        ax.axvline(crit, color="0.6", lw=0.8)
+        ax.axvline(PAPER_CRITICAL, color="r", lw=0.8, ls="--")
+        ax.set_title(f"Table {table}: {kind.replace('_', '-')}, preload {preload:g}",
+                     fontsize=10)
+        ax.grid(True, which="both", lw=0.3)
+        ax.legend(fontsize=7)
+    for ax in axes[1]:
+        ax.set_xlabel("speed [Hz]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("+1x amplitude at bearing 1 [µm]")
+    fig.suptitle("Settled linear +1x amplitude at bearing 1 (grey: stabkit's first forward "
+                 "critical speed; red dashed: the paper's)", fontsize=10)
+    path = figs_dir / "viana2022_response.png"
+    save(fig, path)
+    plt.close(fig)
+    return path.name
+
+
+def _why_35(lin: dict, paper: dict, figs_dir: Path, save) -> list[str]:
+    """The subsection that explains the 35 Hz runs from the linear model."""
+    s35 = SPEEDS[2]
+    rows = [("| bearing | rotor | first forward critical speed | lightly damped forward "
+            "modes there (damping ratio) | "
+            f"{s35:g} Hz / critical speed | +1x at {s35:g} Hz / paper | speed at "
+            f"{s35:g} / {PAPER_CRITICAL:g} of the critical speed | +1x there / paper |"),
+            "|---|---|---|---|---|---|---|---|"]
+    for kind, preload, _ in CASES:
+        ref = paper[(kind, preload, s35, "linear")][1]
+        for variant, label in VARIANTS.items():
+            v = lin[(kind, preload)][variant]
+            modes = ", ".join(f"{f:.1f} Hz ({z:.4f})" for f, z in v["modes"])
+            rows.append(f"| {kind.replace('_', '-')} {preload:g} | {label} | "
+                        f"{v['critical']:.1f} Hz | {modes} | {s35 / v['critical']:.2f} | "
+                        f"{v['at_35'] / ref:.2f} | {v['same_ratio']:.1f} Hz | "
+                        f"{v['at_ratio'] / ref:.2f} |")
+    base = lin[("elliptical", 0.25)]
+    c = base["chosen"]
+    ref = paper[("elliptical", 0.25, s35, "linear")][1]
+    crits = {v: base[v]["critical"] for v in VARIANTS}
+    at_ratio = [lin[(k, p)]["chosen"]["at_ratio"] / paper[(k, p, s35, "linear")][1]
+                for k, p, _ in CASES]
+    at_35 = [lin[(k, p)]["chosen"]["at_35"] / paper[(k, p, s35, "linear")][1]
+             for k, p, _ in CASES]
+    reading = [a / paper[(k, p, s35, "linear")][1] for k, p, _ in CASES
+               for a in lin[(k, p)]["chosen"]["reading"]]
+    away = [np.interp(s, SWEEP, lin[(k, p)]["sweep"]) / paper[(k, p, s, "linear")][1]
+            for k, p, _ in CASES for s in SPEEDS if s != s35]
+    inside = "within" if min(away) <= min(at_ratio) <= max(at_ratio) <= max(away) \
+        else "outside"
+    name = _response_figure(lin, paper, figs_dir, save)
+    return [
+        f"### The {s35:g} Hz runs", "",
+        (f"At {s35:g} Hz the settled linear +1x amplitude is {min(at_35):.2f} to "
+        f"{max(at_35):.2f} times the paper's, for the four bearings. The run is at the "
+        "first forward critical speed, where the amplitude depends most on the open "
+        "choices of the model. Critical speed on the elliptical bearings (preload 0.25) "
+        "of the chosen rotor: "
+        f"{crits['chosen']:.1f} Hz; without the journal sleeves: "
+        f"{crits['no_sleeves']:.1f} Hz ({crits['no_sleeves'] - crits['chosen']:+.3f} Hz); "
+        "on 18 equal elements with the sleeves (bearings 544 mm apart): "
+        f"{crits['equal']:.1f} Hz ({crits['equal'] - crits['chosen']:+.1f} Hz); the "
+        f"paper: about {PAPER_CRITICAL:g} Hz."), "",
+        (f"**At {s35:g} Hz the chosen rotor runs at {s35 / c['critical']:.2f} of its "
+        f"critical speed, the paper's at {s35 / PAPER_CRITICAL:.2f}; at "
+        f"{s35 / PAPER_CRITICAL:.2f} of its critical speed ({c['same_ratio']:.1f} Hz) the "
+        f"model's +1x amplitude at bearing 1 is {c['at_ratio'] * 1e6:.1f} µm, "
+        f"{c['at_ratio'] / ref:.2f} times the paper's {ref * 1e6:.1f} µm at {s35:g} Hz** "
+        f"(at {s35:g} Hz: {c['at_35'] * 1e6:.1f} µm, {c['at_35'] / ref:.2f} times). Over "
+        f"the four bearings the ratio at the same fraction of the critical speed is "
+        f"{min(at_ratio):.2f} to {max(at_ratio):.2f}. The unbalance is not rescaled: "
+        "for an unbalance m e the response of a mode of modal mass M at the ratio r of "
+        "speed to natural frequency is (m e / M) r^2 |H(r)|, which does not depend on "
+        "where the natural frequency lies, so the comparison at equal r needs no factor "
+        "(speed)^2. Each amplitude is the settled linear orbit "
+        "(`TransientModel.harmonic_response`, eight coefficients at that speed's "
+        "equilibrium); no time integration."), "",
+        (f"What remains: the paper gives its critical speed as about {PAPER_CRITICAL:g} Hz, "
+         f"and read as {PAPER_READING[0]:g} to {PAPER_READING[1]:g} Hz it puts the ratio at "
+         f"{min(reading):.2f} to {max(reading):.2f} over the four bearings, because the "
+         "amplitude changes steeply with speed this close to the critical speed (figure "
+         "below). Away from it, at "
+         + ", ".join(f"{s:g}" for s in SPEEDS if s != s35)
+         + f" Hz, the settled linear +1x is {min(away):.2f} to {max(away):.2f} times the "
+         f"paper's; the {s35:g} Hz ratio at the paper's fraction of the critical speed, "
+         f"{min(at_ratio):.2f} to {max(at_ratio):.2f}, lies {inside} that spread. Of the "
+         "open choices, the node layout moves the "
+         f"critical speed by {crits['equal'] - crits['chosen']:+.1f} Hz, the sleeves by "
+         f"{crits['no_sleeves'] - crits['chosen']:+.3f} Hz."), "",
+        *rows, "",
+        f"![Settled linear +1x amplitude at bearing 1](figures/{name})", ""]
 
 
 def section(figs_dir: Path, save) -> list[str]:
@@ -109,38 +286,53 @@ def section(figs_dir: Path, save) -> list[str]:
     paper = paper_table()
     jobs = [(k, p, s) for k, p, _ in CASES for s in SPEEDS]
     with ProcessPoolExecutor(max_workers=2) as pool:
+        linear_jobs = pool.map(_linear, [(k, p) for k, p, _ in CASES])
         results = list(pool.map(_run, jobs))
+        lin = {(r["kind"], r["preload"]): r for r in linear_jobs}
+    t_runs = time.perf_counter() - t0
     by = {(r["kind"], r["preload"], r["speed"]): r for r in results}
+    per = {m: [r[m]["periodicity"] for r in results] for m in ("linear", "nonlinear")}
+    check = [abs(r["linear"]["peaks"][1] / r["harmonic"][1] - 1) for r in results]
+    step = max(r["linear"]["step_error"] for r in results)
+    window = [r[m]["window"] for r in results for m in ("linear", "nonlinear")]
+    span = (f"{min(window):.3g}" if np.ptp(window) < 1e-9
+            else f"{min(window):.3g} to {max(window):.3g}")
     out = [HEADING, "",
-           "Seed document 001 (Viana, Alves and Machado, Appl. Sci. 12 (2022) 3215), sections "
+           ("Seed document 001 (Viana, Alves and Machado, Appl. Sci. 12 (2022) 3215), sections "
            "3.1 and 3.2: the rotor of `stabkit.examples.viana2022` (18 Timoshenko elements, "
            "disk at node 7, bearings at nodes 3 and 17 as the paper counts them; the node "
            "spacing and journal sleeves the paper leaves open are chosen and documented in "
            "that module) on two elliptical or three-lobe bearings, 3 g x 37 mm unbalance and "
-           "200 N on the disk. Each run starts from rest in the static equilibrium and "
-           f"integrates {DURATION:g} s (Newmark, average acceleration; the nonlinear model "
-           "solves the Reynolds equation with the squeeze term at both bearings in every "
-           "Newton iteration, the linear one uses the eight coefficients at the "
-           "equilibrium); the orbit is the second half of the record, the full spectrum its "
-           "DFT of x + i y (forward orders positive). The paper integrates 20 s and plots "
-           "the last second. Nothing is tuned.", "",
-           "**Not every record is settled.** The first bending mode of this rotor has a "
-           "damping ratio of about 0.004 (time constant about 1 s), so the free vibration "
-           "started by the run lasts several seconds; the 'orbit periodicity' column (the "
-           "change of the orbit over its last revolution, relative to its size) says how "
-           "far each record is from a periodic orbit. A 20 s run per case, as in the paper, "
-           "would take 20 / " + f"{DURATION:g}" + " times the wall time given at the end of "
-           "this section, and was not done. For the linear model the settled orbit is known "
-           "exactly, from the frequency response about the same equilibrium "
-           "(`TransientModel.harmonic_response`; the integrator reproduces it within 0.15 % "
-           "once settled, tests/test_transient.py), and its +/-1x amplitudes are the last "
-           "column.", ""]
-    crit, som = _critical_speed()
+           f"200 N on the disk. Each run integrates {DURATION:g} s (Newmark, average "
+           "acceleration; the nonlinear model solves the Reynolds equation with the squeeze "
+           "term at both bearings in every Newton iteration, the linear one uses the eight "
+           "coefficients at the equilibrium); the orbit is the second half of the record "
+           f"(the last {span} s, whole revolutions), the full "
+           "spectrum its DFT of x + i y (forward orders positive). The paper integrates "
+           "20 s and plots the last second. Nothing is tuned."), "",
+           ("**Start on the linear steady orbit.** The first bending mode of this rotor is "
+           "lightly damped (damping ratios in the last table below), so a run started "
+           "from rest carries its free vibration for several seconds. Each run therefore "
+           "starts from the static equilibrium plus the discrete steady unbalance orbit of "
+           "the linear model (`simulate(..., start=\"harmonic\")`): exact for the linear "
+           "model, which is periodic from its first step, and near for the nonlinear one, "
+           "whose orbit differs from it only by the films' nonlinearity. The 'orbit "
+           "periodicity' column is the change of the orbit over its last revolution, "
+           "relative to its size: "
+           f"{min(per['linear']):.1e} to {max(per['linear']):.1e} for the linear runs, "
+           f"{min(per['nonlinear']):.1e} to {max(per['nonlinear']):.1e} for the nonlinear "
+           "ones. The last column is the settled linear orbit from the frequency response "
+           "about the same equilibrium (`TransientModel.harmonic_response`), an independent "
+           "check of the linear run: their +1x amplitudes differ by at most "
+           f"{max(check):.1e} (relative), the error of the time step's discrete orbit "
+           f"(`TransientResult.step_error`, at most {step:.1e} here)."), ""]
+    crit = lin[("elliptical", 0.25)]["chosen"]["critical"]
     out += [f"First forward critical speed on the elliptical bearings (preload 0.25), "
             f"where the first lightly damped forward whirl frequency (the shaft's first "
-            f"bending mode; eight coefficients at each speed's equilibrium) equals the speed: **{crit:.1f} Hz** (paper: about 37 Hz). "
+            f"bending mode; eight coefficients at each speed's equilibrium) equals the "
+            f"speed: **{crit:.1f} Hz** (paper: about {PAPER_CRITICAL:g} Hz). "
             "Sommerfeld number S = mu N L D (R/c)^2 / W of bearing 1 under its static "
-            "reaction: " + ", ".join(f"{s:.3g} at {f:g} Hz" for f, s in som)
+            "reaction: " + ", ".join(f"{_sommerfeld(f):.3g} at {f:g} Hz" for f in (15.0, 60.0))
             + " (paper: from about 0.049 to 0.2 over 15 to 60 Hz).", ""]
     for kind, preload, table in CASES:
         name = f"{kind.replace('_', '-')} bearing, preload {preload:g}"
@@ -164,16 +356,13 @@ def section(figs_dir: Path, save) -> list[str]:
                 out.append(f"| {s:g} Hz | {model} | " + " | ".join(cells)
                            + f" | {r[model]['periodicity']:.1e} | {settled} |")
         out.append("")
-        ratios = [by[(kind, preload, s)][m]["peaks"][1] / paper[(kind, preload, s, m)][1]
-                  for s in SPEEDS for m in ("linear", "nonlinear")
-                  if paper[(kind, preload, s, m)][1]]
-        settled = [by[(kind, preload, s)]["harmonic"][1]
-                   / paper[(kind, preload, s, "linear")][1] for s in SPEEDS]
-        out += [f"Forward 1x amplitude, stabkit over the paper: {min(ratios):.2f} to "
-                f"{max(ratios):.2f} from the {DURATION:g} s records; the settled linear "
-                f"orbit over the paper's linear one: "
-                + ", ".join(f"{v:.2f} at {s:g} Hz" for v, s in zip(settled, SPEEDS,
-                                                                   strict=True)) + ".", ""]
+        ratios = {m: [by[(kind, preload, s)][m]["peaks"][1]
+                      / paper[(kind, preload, s, m)][1] for s in SPEEDS]
+                  for m in ("linear", "nonlinear")}
+        out += ["Forward 1x amplitude, stabkit over the paper: "
+                + "; ".join(f"{m} " + ", ".join(f"{v:.2f}" for v in ratios[m])
+                            for m in ratios)
+                + " at " + ", ".join(f"{s:g}" for s in SPEEDS) + " Hz.", ""]
         fig, axes = plt.subplots(1, 2, figsize=(11, 5))
         for ax, model in zip(axes, ("linear", "nonlinear"), strict=True):
             for s in SPEEDS:
@@ -190,9 +379,9 @@ def section(figs_dir: Path, save) -> list[str]:
         save(fig, path)
         plt.close(fig)
         out += [f"![Orbits at bearing 1, {name}](figures/{path.name})", ""]
-    times = [r[m]["elapsed"] for r in results for m in ("linear", "nonlinear")]
+    out += _why_35(lin, paper, figs_dir, save)
     nl = [r["nonlinear"]["elapsed"] / DURATION for r in results]
-    out += [f"Wall time per simulated second, nonlinear: {min(nl):.0f} to {max(nl):.0f} s "
-            f"(median {np.median(nl):.0f} s); all {len(times)} runs: "
-            f"{time.perf_counter() - t0:.0f} s on two worker processes.", ""]
+    out += [(f"Wall time per simulated second, nonlinear: {min(nl):.0f} to {max(nl):.0f} s "
+            f"(median {np.median(nl):.0f} s); all {2 * len(results)} runs and the linear "
+            f"study: {t_runs:.0f} s on two worker processes."), ""]
     return out
