@@ -8,7 +8,9 @@ of 5 runs of: the modes at one speed (152 states), a Campbell diagram over 50 sp
 pinned rotor, the interconnected python-control model (full and reduced to 8 pinned modes
 per plane) and its eigenvalues (python-control's ``poles``, timed on one BLAS thread and on
 the default threads: on a busy 2-core machine multithreaded LAPACK is far slower for these
-few-hundred-state problems; ``FERotor.modes`` runs on one thread itself).
+few-hundred-state problems; ``FERotor.modes`` runs on one thread itself). Then the bundled
+flexible rotor over speed (``stabkit.flexible.flexible_stability``, medians of 3): films at
+each speed's static equilibrium, threshold search and Campbell diagram.
 """
 
 from __future__ import annotations
@@ -20,7 +22,11 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from stabkit import FilmCoefficients
+from stabkit.cli import bundled_example
+from stabkit.design import load_design
 from stabkit.fe import Disk, FERotor, fe_rotor_bearing_model
+from stabkit.flexible import flexible_stability
+from stabkit.progress import show_progress
 
 ROTOR = FERotor.uniform(0.7, 0.015, 18, beta=1e-5,
                         disks=[Disk.from_geometry(6, 0.0947, 0.047, inner_diameter=0.015)])
@@ -39,6 +45,7 @@ def timed(fn, runs: int = 5) -> tuple[float, object]:
 
 
 def main() -> None:
+    show_progress(False)
     t, modes = timed(lambda: ROTOR.modes(SPEED, pinned=(2, 16)))
     print(f"modes, pinned at nodes 2 and 16 (152 states): {t * 1e3:7.1f} ms; first "
           f"{modes.frequencies[:2].round(2)} Hz")
@@ -57,6 +64,12 @@ def main() -> None:
               f"{t * 1e3:6.1f} ms, eigenvalues {te * 1e3:6.1f} ms (default threads "
               f"{tm * 1e3:6.1f} ms); least damped {least.imag / 2 / np.pi:.2f} Hz, "
               f"zeta {-least.real / abs(least):.4f}")
+    design = load_design(bundled_example("viana2022"))
+    t, flex = timed(lambda: flexible_stability(design), runs=3)
+    print(f"flexible rotor over speed (stabkit/examples/viana2022.toml, films on their own "
+          f"192 x 12 grid at {len(flex.system.films)} speeds, threshold and 27-speed "
+          f"Campbell): {t:6.2f} s; onset {flex.threshold.speed * 30 / np.pi:,.0f} rpm, "
+          f"critical speeds {(flex.critical_speeds / 2 / np.pi).round(2)} Hz")
 
 
 if __name__ == "__main__":

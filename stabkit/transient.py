@@ -82,7 +82,16 @@ e = (beta - 1/6) dt^2 (a_{n+1} - a_n) = dt^2 (a_{n+1} - a_n)/12, over the transl
 (:attr:`TransientResult.local_error`). Without numerical damping, motions far faster than
 the step (the journal's mass on the film's squeeze damping, microseconds) are not damped
 either: a start that is not in equilibrium makes the film force alternate from step to step
-for many steps, which is why a run starts at rest in the static equilibrium.
+for many steps, which is why a run starts in the static equilibrium, at rest or on the
+linear model's discrete steady orbit (:meth:`TransientModel.harmonic_start`), which is
+consistent with the linear films and close to consistent with the nonlinear ones.
+
+Contact
+-------
+After every step the minimum film thickness of each oil bearing (over its lobes, on 0.25
+deg) is compared with a contact limit, :data:`CONTACT_LIMIT` of the clearance by default;
+below it the run stops with :class:`~stabkit.errors.JournalContact` (time, node, film
+thickness). A linear film has no bore and is not checked.
 
 Cost
 ----
