@@ -35,7 +35,7 @@ from .models import RotorBearingSystem
 from .progress import progress, show_progress
 from .rules import DesignCheck, check_design, rule_box
 from .speed import SpeedDependentSystem
-from .stability import ModalAnalysis, modal_analysis
+from .stability import modal_analysis
 
 __all__ = ["main", "bundled_example", "system_from_design", "speed_system_from_design"]
 
@@ -125,10 +125,10 @@ def _print_check(chk: DesignCheck, bearing: str | None = None) -> None:
     print("result: " + ("pass" if chk.passed else "FAIL"))
 
 
-def _print_modes(title: str, ma: ModalAnalysis) -> None:
+def _print_modes(title: str, modes) -> None:
     print(title)
     print("  eigenvalue [1/s]                 f_n [Hz]   f_d [Hz]   damping   log dec   whirl")
-    for m in ma.modes:
+    for m in modes:
         s = m.eigenvalue
         print(f"  {s.real:>12.5g} {s.imag:>+12.5g}j   {m.natural_freq / 6.283185307:>9.5g}"
               f"  {m.damped_freq / 6.283185307:>9.5g}  {m.damping_ratio:>8.4f}"
@@ -343,6 +343,8 @@ def _run(argv: list[str] | None) -> int:
         return _report(design, Path(args.output))
     if args.command == "optimize":
         return _optimize(design, args)
+    if design.fe_rotor is not None:
+        return _flexible_modes(design, args.json)
     system = system_from_design(design)
     supported = modal_analysis(system.model())
     rigid = modal_analysis(system.rigidly_supported().model())
@@ -357,8 +359,28 @@ def _run(argv: list[str] | None) -> int:
     if design.equilibrium is not None:
         print(_bearing_line(design))
     if not system.rigid_support:
-        _print_modes("on the flexible, damped support:", supported)
-    _print_modes("on a rigid mount:", rigid)
+        _print_modes("on the flexible, damped support:", supported.modes)
+    _print_modes("on a rigid mount:", rigid.modes)
+    return 0
+
+
+_FLEXIBLE_MODES = 8
+"""Modes of lowest natural frequency that ``stabkit modes`` lists for a flexible rotor."""
+
+
+def _flexible_modes(design: Design, as_json: bool) -> int:
+    """The lowest modes of a flexible rotor on its films at the design speed."""
+    from .flexible import FlexibleSpeedSystem
+
+    modes = FlexibleSpeedSystem(design).at(design.speed).modes().modes[:_FLEXIBLE_MODES]
+    if as_json:
+        print(json.dumps({"design": design.name, "flexible": [
+            {**m.mode.to_dict(), "frequency_Hz": m.frequency} for m in modes]}, indent=2))
+        return 0
+    print(f"design: {design.name}")
+    _print_modes(f"the flexible rotor on the eight coefficients of each bearing at "
+                 f"{design.speed * 30 / math.pi:,.0f} rpm ({_FLEXIBLE_MODES} lowest modes):",
+                 [m.mode for m in modes])
     return 0
 
 

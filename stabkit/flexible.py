@@ -32,7 +32,14 @@ import numpy as np
 from .campbell import CampbellDiagram
 from .errors import InputError
 from .errors import positive as _positive
-from .fe import FECampbell, FEMode, FEModes, FERotor, LinearBearing, fe_rotor_bearing_model
+from .fe import (
+    FECampbell,
+    FEMode,
+    FEModes,
+    FERotor,
+    LinearBearing,
+    fe_rotor_bearing_model,
+)
 from .film.coefficients import FilmCoefficients
 from .film.incompressible import _one_blas_thread
 from .progress import progress

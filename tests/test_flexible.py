@@ -107,3 +107,11 @@ def test_threshold_command_on_the_flexible_rotor(tmp_path, capsys):
     assert "flexible rotor on the eight coefficients" in out and "critical speeds: " in out
     assert (tmp_path / "campbell.png").stat().st_size > 1000
     assert (tmp_path / "root_locus.png").stat().st_size > 1000
+
+
+def test_modes_command_lists_the_flexible_rotors_modes(capsys):
+    path = bundled_example("viana2022")
+    assert main(["--quiet", "modes", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "the flexible rotor on the eight coefficients of each bearing" in out
+    assert len([line for line in out.splitlines() if line.rstrip().endswith("ward")]) == 8
