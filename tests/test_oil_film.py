@@ -229,3 +229,41 @@ def test_table_over_speed_continues_from_each_equilibrium():
     np.testing.assert_allclose(table.K[1], one.K, rtol=1e-6)
     assert np.all(np.diff(table.eccentricity_ratio) < 0)         # faster: more centred
     np.testing.assert_allclose(table.sommerfeld, 0.58 * speeds / SPEED, rtol=1e-12)
+
+
+def test_wrapping_film_system_in_zigzag_order_equals_a_dense_solve():
+    """The film of an ungrooved bore wraps round the seam; in the zig-zag order of its theta
+    cells its matrix has bandwidth 2 n_z, and the banded Cholesky solution with cavitated
+    unknowns held at zero equals numpy's dense solve of the same matrix, as does its
+    matrix-vector product."""
+    from stabkit.film.incompressible import _Cyclic
+
+    rng = np.random.default_rng(7)
+    cells, nz = 12, 3
+    n = cells * nz
+    g_t = rng.uniform(1.0, 2.0, (cells, nz))        # conductance to the next theta cell
+    g_z = rng.uniform(1.0, 2.0, (cells, nz - 1))    # to the next axial cell
+    A = np.zeros((n, n))
+    idx = np.arange(n).reshape(cells, nz)
+    for i in range(cells):
+        for z in range(nz):
+            a, b = idx[i, z], idx[(i + 1) % cells, z]
+            A[a, b] = A[b, a] = -g_t[i, z]
+            if z < nz - 1:
+                A[a, a + 1] = A[a + 1, a] = -g_z[i, z]
+    diag = -A.sum(axis=1) + rng.uniform(0.5, 1.0, n)   # diagonally dominant: SPD
+    offsets = {1: np.where(np.arange(n - 1) % nz != nz - 1, np.diag(A, 1), 0.0),
+               nz: np.diag(A, nz)}
+    seam = [(np.array([cells - 1]), np.array([0]), g_t[-1:])]
+    system = _Cyclic(diag, offsets, seam, nz)
+    np.fill_diagonal(A, diag)
+    assert system.u == 2 * nz
+    x = rng.normal(size=n)
+    np.testing.assert_allclose(system.matvec(x), A @ x, rtol=1e-13)
+    cav = np.zeros(n, bool)
+    cav[[4, 5, 17, 30]] = True
+    b = rng.normal(size=n)
+    free = ~cav
+    expected = np.zeros(n)
+    expected[free] = np.linalg.solve(A[np.ix_(free, free)], b[free])
+    np.testing.assert_allclose(system.factor(cav).solve(b), expected, rtol=1e-12, atol=1e-14)

@@ -44,8 +44,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
-import scipy.sparse as sp
-from scipy.sparse.linalg import splu
 from threadpoolctl import ThreadpoolController
 
 from ..errors import ConvergenceError, InputError
@@ -459,62 +457,95 @@ class _Banded:
         return _Solver(cav, cho=cho)
 
 
-class _Sparse(_Banded):
-    """The same interface for a film that wraps round the bore (not banded)."""
+class _Cyclic(_Banded):
+    """A film that wraps round the bore, as a banded matrix in a zig-zag order.
 
-    def __init__(self, diag: np.ndarray, offsets: dict[int, np.ndarray], extra):
+    Numbering the theta cells 0, N-1, 1, N-2, 2, ... puts every cell within two places of
+    its neighbours round the ring, the seam included, so that the matrix (theta-major, n_z
+    axial cells per theta cell) is banded with bandwidth 2 n_z in that order, and a banded
+    Cholesky factorisation replaces a general sparse LU (the reverse Cuthill-McKee order of
+    a ring has the same bandwidth).
+    """
+
+    def __init__(self, diag: np.ndarray, offsets: dict[int, np.ndarray], extra, nz: int):
         n = diag.size
-        rows, cols, vals = [np.arange(n)], [np.arange(n)], [diag]
+        cells = n // nz
+        ring = np.empty(cells, dtype=int)
+        ring[0::2] = np.arange((cells + 1) // 2)
+        ring[1::2] = np.arange(cells - 1, (cells + 1) // 2 - 1, -1)
+        place = np.empty(cells, dtype=int)
+        place[ring] = np.arange(cells)
+        self.order = (ring[:, None] * nz + np.arange(nz)).ravel()   # new -> old
+        where = (place[:, None] * nz + np.arange(nz)).ravel()       # old -> new
+        rows, cols, vals = [], [], []
         for d, v in offsets.items():
             k = np.arange(n - d)
-            rows += [k, k + d]
-            cols += [k + d, k]
-            vals += [v, v]
+            rows.append(k)
+            cols.append(k + d)
+            vals.append(v)
         for a, b, g in extra:        # (theta cell a, theta cell b, conductances per row)
-            nz = g.shape[1]
-            ka = (a[:, None] * nz + np.arange(nz)).ravel()
-            kb = (b[:, None] * nz + np.arange(nz)).ravel()
-            rows += [ka, kb]
-            cols += [kb, ka]
-            vals += [-g.ravel(), -g.ravel()]
+            rows.append((a[:, None] * nz + np.arange(nz)).ravel())
+            cols.append((b[:, None] * nz + np.arange(nz)).ravel())
+            vals.append(-g.ravel())
+        vals = np.concatenate(vals)
+        nonzero = vals != 0.0        # the axial offset is 0 between theta cells
+        i = where[np.concatenate(rows)[nonzero]]
+        j = where[np.concatenate(cols)[nonzero]]
+        lo, hi = np.minimum(i, j), np.maximum(i, j)
+        self.u = int((hi - lo).max())
+        self.ab = np.zeros((self.u + 1, n))
+        self.ab[self.u, where] = diag
+        np.add.at(self.ab, (self.u + lo - hi, hi), vals[nonzero])
         self.diagonal = diag
-        self.M = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows),
-                                                       np.concatenate(cols))), shape=(n, n))
 
     def matvec(self, x: np.ndarray) -> np.ndarray:
-        return self.M @ x
+        xp = x[self.order]
+        y = self.ab[self.u] * xp
+        for d in range(1, self.u + 1):
+            v = self.ab[self.u - d, d:]
+            y[:-d] += v * xp[d:]
+            y[d:] += v * xp[:-d]
+        out = np.empty_like(y)
+        out[self.order] = y
+        return out
 
     def factor(self, cav: np.ndarray, extra: np.ndarray | None = None) -> "_Solver":
-        free = np.flatnonzero(~cav)
-        A = self.M[free][:, free]
+        c = cav[self.order]
+        A = self.ab.copy()
         if extra is not None:
-            A = A + sp.diags(extra[free])
-        lu = splu(A.tocsc(), permc_spec="NATURAL", diag_pivot_thresh=0.0,
-                  options=dict(SymmetricMode=True))
-        return _Solver(cav, lu=lu, free=free)
+            A[self.u] += extra[self.order]
+        if c.any():
+            for d in range(1, self.u + 1):
+                A[self.u - d, d:][c[:-d] | c[d:]] = 0.0
+            A[self.u, c] = 1.0
+        with _one_blas_thread():
+            cho = sla.cholesky_banded(A, check_finite=False)
+        return _Solver(cav, cho=cho, order=self.order)
 
 
 def _system(diag, offsets, extra, nz):
-    return _Sparse(diag, offsets, extra) if extra else _Banded(diag, offsets)
+    return _Cyclic(diag, offsets, extra, nz) if extra else _Banded(diag, offsets)
 
 
 @dataclass
 class _Solver:
-    """Solves with a factorised matrix; the cavitated unknowns stay zero."""
+    """Solves with a banded Cholesky factor (in the zig-zag order of a :class:`_Cyclic`
+    film when ``order`` is given); the cavitated unknowns stay zero."""
 
     cav: np.ndarray
-    cho: np.ndarray | None = None
-    lu: object = None
-    free: np.ndarray | None = None
+    cho: np.ndarray
+    order: np.ndarray | None = None
 
     def solve(self, b: np.ndarray) -> np.ndarray:
-        if self.cho is not None:
-            rhs = b.copy()
-            rhs[self.cav] = 0.0
+        rhs = b.copy()
+        rhs[self.cav] = 0.0
+        if self.order is None:
             with _one_blas_thread():
                 return sla.cho_solve_banded((self.cho, False), rhs, check_finite=False)
-        x = np.zeros_like(b)
-        x[self.free] = self.lu.solve(np.ascontiguousarray(b[self.free]))
+        x = np.empty_like(rhs)
+        with _one_blas_thread():
+            x[self.order] = sla.cho_solve_banded((self.cho, False), rhs[self.order],
+                                                 check_finite=False)
         return x
 
 
