@@ -483,10 +483,14 @@ class _Cyclic(_Banded):
             rows.append(k)
             cols.append(k + d)
             vals.append(v)
-        for a, b, g in extra:        # (theta cell a, theta cell b, conductances per row)
-            rows.append((a[:, None] * nz + np.arange(nz)).ravel())
-            cols.append((b[:, None] * nz + np.arange(nz)).ravel())
-            vals.append(-g.ravel())
+        # the seam: (theta cell a, theta cell b, conductances per axial cell)
+        self.seam = [((a[:, None] * nz + np.arange(nz)).ravel(),
+                      (b[:, None] * nz + np.arange(nz)).ravel(), -g.ravel())
+                     for a, b, g in extra]
+        for a, b, v in self.seam:
+            rows.append(a)
+            cols.append(b)
+            vals.append(v)
         vals = np.concatenate(vals)
         nonzero = vals != 0.0        # the axial offset is 0 between theta cells
         i = where[np.concatenate(rows)[nonzero]]
@@ -497,17 +501,14 @@ class _Cyclic(_Banded):
         self.ab[self.u, where] = diag
         np.add.at(self.ab, (self.u + lo - hi, hi), vals[nonzero])
         self.diagonal = diag
+        self.offsets = offsets
 
     def matvec(self, x: np.ndarray) -> np.ndarray:
-        xp = x[self.order]
-        y = self.ab[self.u] * xp
-        for d in range(1, self.u + 1):
-            v = self.ab[self.u - d, d:]
-            y[:-d] += v * xp[d:]
-            y[d:] += v * xp[:-d]
-        out = np.empty_like(y)
-        out[self.order] = y
-        return out
+        y = _Banded.matvec(self, x)
+        for a, b, v in self.seam:
+            y[a] += v * x[b]
+            y[b] += v * x[a]
+        return y
 
     def factor(self, cav: np.ndarray, extra: np.ndarray | None = None) -> "_Solver":
         c = cav[self.order]
@@ -515,8 +516,10 @@ class _Cyclic(_Banded):
         if extra is not None:
             A[self.u] += extra[self.order]
         if c.any():
-            for d in range(1, self.u + 1):
-                A[self.u - d, d:][c[:-d] | c[d:]] = 0.0
+            # row r of the storage holds A[j - u + r, j]: cavitated row or column -> 0
+            rows = np.lib.stride_tricks.sliding_window_view(
+                np.concatenate([np.zeros(self.u, bool), c]), c.size)[:self.u]
+            A[:self.u][rows | c[None, :]] = 0.0
             A[self.u, c] = 1.0
         with _one_blas_thread():
             cho = sla.cholesky_banded(A, check_finite=False)
