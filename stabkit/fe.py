@@ -473,9 +473,10 @@ class LinearBearing:
     node : int
         Node index.
     stiffness : float or array_like (2, 2)
-        K [N/m]; a number for an isotropic bearing.
+        K [N/m]; a number for an isotropic bearing. A direct term may be negative, as an
+        oil film's is for some bores and loads (the cross terms then hold it).
     damping : float or array_like (2, 2)
-        C [N s/m].
+        C [N s/m], with a non-negative diagonal.
     """
 
     node: int
@@ -483,7 +484,8 @@ class LinearBearing:
     damping: np.ndarray = 0.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "stiffness", _matrix2("bearing stiffness", self.stiffness))
+        object.__setattr__(self, "stiffness", _matrix2("bearing stiffness", self.stiffness,
+                                                       nonnegative_diagonal=False))
         object.__setattr__(self, "damping", _matrix2("bearing damping", self.damping))
 
     @classmethod

@@ -22,9 +22,10 @@ component and nothing else in the spectrum. The check reports, at each speed,
 * whether the nonlinear run stopped because a journal touched its bore
   (:class:`JournalContact`).
 
-The linear model is taken to agree when the size ratio lies within ``tolerance`` of 1, the
-other content is below ``tolerance`` of the 1x component, the linear orbit stays inside the
-bore and no run touched. The
+The linear model is taken to agree when it is stable at the speed (an unstable linear
+model has no settled orbit), the size ratio lies within ``tolerance`` of 1, the other
+content is below ``tolerance`` of the 1x component, the linear orbit stays inside the bore
+and no run touched. The
 tolerance (10 % by default) is a choice of what "the same orbit" means for a design
 review, not a number from the literature; Viana et al. show differences from a few percent
 away from the critical speed to a factor of two next to it (their Tables 1-4).
@@ -81,6 +82,10 @@ class SpeedCheck:
         The bore of the oil bearing at ``node``; None elsewhere.
     tolerance : float
         Agreement tolerance [-] (module docstring).
+    linear_damping_ratio : float
+        Least damping ratio of the linear model's modes at the speed [-]; negative when
+        it is unstable (its orbit then grows without bound, and the two runs compare only
+        over their length).
     """
 
     speed: float
@@ -90,6 +95,7 @@ class SpeedCheck:
     contact: dict[str, JournalContact]
     geometry: BearingGeometry | None
     tolerance: float
+    linear_damping_ratio: float = np.inf
 
     @property
     def orbits(self) -> dict[str, Orbit]:
@@ -152,6 +158,7 @@ class SpeedCheck:
         ratio, other = self.amplitude_ratio, self.other_content
         inside = self.min_film_thickness.get("linear", 1.0) > 0
         return (not self.contact and ratio is not None and inside
+                and self.linear_damping_ratio > 0
                 and abs(ratio - 1.0) <= self.tolerance and other <= self.tolerance)
 
     @property
@@ -170,6 +177,9 @@ class SpeedCheck:
         h = self.min_film_thickness.get("linear")
         if h is not None and h <= 0:
             words += "; the linear orbit leaves the bore"
+        if self.linear_damping_ratio <= 0:
+            words += (f"; the linear model is unstable (damping ratio "
+                      f"{self.linear_damping_ratio:.3g}): its orbit grows without bound")
         return words + ("; the linear model holds." if self.agrees
                         else "; the linear model does not describe the motion.")
 
@@ -194,6 +204,7 @@ class SpeedCheck:
                 "amplitude_ratio": self.amplitude_ratio,
                 "other_content": self.other_content, "center_shift": self.center_shift,
                 "min_film_thickness": self.min_film_thickness,
+                "linear_damping_ratio": self.linear_damping_ratio,
                 "periodicity": self.periodicity, "agrees": self.agrees,
                 "finding": self.finding}
 
@@ -346,8 +357,10 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
                              f"only {r.revolutions} revolutions at "
                              f"{model.speed / (2 * np.pi):.4g} Hz.")
     bearing = model.bearings.get(j)
+    modes = model.rotor.modes(model.speed, bearings=model.linear_bearings()).modes
+    zeta = min(m.mode.damping_ratio for m in modes)
     return SpeedCheck(model.speed, j, revolutions, results, contact,
-                      getattr(bearing, "geometry", None), tol)
+                      getattr(bearing, "geometry", None), tol, zeta)
 
 
 def nonlinear_check(design, speeds: Sequence[float] | None = None,

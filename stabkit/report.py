@@ -541,13 +541,15 @@ def _nonlinear_section(report: Report) -> str:
             f'<td class="num">{_num(None if p["other_content"] is None else 100 * p["other_content"], ".2g")}</td>'
             f'<td class="num">{_num(None if p["center_shift"] is None else 100 * p["center_shift"], ".2g")}</td>'
             f'<td class="num">{_um(h.get("linear"))} / {_um(h.get("nonlinear"))}</td>'
+            f'<td class="num">{_num(p["linear_damping_ratio"], ".3g")}</td>'
             f'<td class="num">{_num(per, ".1e")}</td>'
             f'<td class="{"pass" if p["agrees"] else "advice"}">'
             f'{"holds" if p["agrees"] else "differs"}</td><td>{_e(p["finding"])}</td></tr>')
     first = nl["points"][0]
     head = ("<tr><th>speed [Hz]</th><th>linear orbit [µm]</th><th>nonlinear orbit [µm]</th>"
             "<th>ratio</th><th>other than ±1x [% of 1x]</th><th>centre shift [% of c]</th>"
-            "<th>min. film, linear / nonlinear [µm]</th><th>periodicity</th>"
+            "<th>min. film, linear / nonlinear [µm]</th><th>linear damping ratio</th>"
+            "<th>periodicity</th>"
             "<th>linear model</th><th>finding</th></tr>")
     return ('<section id="nonlinear"><h2>Nonlinear check</h2>'
             f'<p>The flexible rotor on its oil bearings, integrated for {nl["duration"]:g} s '
@@ -557,7 +559,8 @@ def _nonlinear_section(report: Report) -> str:
             f'{first["revolutions"]} revolutions at node {first["node"] + 1}; orbit size is '
             'the largest distance from the orbit\'s centre; periodicity is the change of '
             'the nonlinear orbit over its last revolution (0: settled). The linear model '
-            f'holds where the sizes agree within {100 * nl["tolerance"]:g} %, the nonlinear '
+            f'holds where it is stable, the sizes agree within {100 * nl["tolerance"]:g} %, '
+            'the nonlinear '
             f'orbit has less than {100 * nl["tolerance"]:g} % of its 1x component elsewhere '
             'in its full spectrum, the linear orbit stays inside the bore and no journal '
             'touched it. Computed in '

@@ -529,6 +529,28 @@ def test_bearing_at_missing_node():
         rotor.modes(0.0, [LinearBearing(2.5, 1e6)])
 
 
+def test_film_with_a_negative_direct_stiffness_is_a_bearing():
+    """An oil film's k_xx can be negative (a lobed bore at high speed and light load): the
+    bearing is accepted, and the modes are the eigenvalues of the assembled state matrix
+    with it."""
+    K = np.array([[-8.6e4, 9.1e6], [-7.6e6, 7.6e6]])
+    C = np.array([[2e4, 1e3], [1e3, 3e4]])
+    rotor = FERotor.uniform(0.3, 0.03, 4)
+    speed = 100.0
+    modes = rotor.modes(speed, [LinearBearing(0, K, C), LinearBearing(4, 1e7, 1e3)])
+    m = rotor.assemble()
+    Kt, Ct = m.K.copy(), m.C + speed * m.G
+    Kt[:2, :2] += K
+    Ct[:2, :2] += C
+    Kt[16:18, 16:18] += 1e7 * np.eye(2)
+    Ct[16:18, 16:18] += 1e3 * np.eye(2)
+    n = rotor.n_dof
+    A = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-np.linalg.solve(m.M, Kt), -np.linalg.solve(m.M, Ct)]])
+    np.testing.assert_allclose(np.sort_complex(modes.eigenvalues),
+                               np.sort_complex(np.linalg.eigvals(A)), rtol=1e-6)
+
+
 @pytest.mark.parametrize("build, message", [
     (lambda: Material(2e11, 7800), "shear modulus or its Poisson's ratio"),
     (lambda: Material(2e11, 7800, 8e10, 0.3), "shear modulus or its Poisson's ratio"),
@@ -541,7 +563,8 @@ def test_bearing_at_missing_node():
     (lambda: Disk(0, 1.0, 0.5, 0.1), r"0 <= I_p <= 2 I_d"),
     (lambda: Disk.from_geometry(0, 0.1, 0.01, 0.2), "disk inner diameter must lie"),
     (lambda: FERotor.uniform(1.0, 0.02, 4, alpha=-1.0), "damping alpha must be"),
-    (lambda: LinearBearing(0, [[1e6, 0.0], [0.0, -1e6]]), "non-negative diagonal"),
+    (lambda: LinearBearing(0, 1e6, [[1.0, 0.0], [0.0, -1.0]]),
+     "bearing damping must have a non-negative diagonal"),
 ])
 def test_bad_input(build, message):
     with pytest.raises(InputError, match=message):

@@ -85,3 +85,25 @@ def test_a_design_without_a_nonlinear_check_needs_speeds_and_duration():
     design = load_design(files("stabkit.examples") / "spindle.toml")
     with pytest.raises(InputError, match=r"no \[nonlinear_check\]"):
         nonlinear_check(design)
+
+
+def test_an_unstable_linear_model_does_not_hold():
+    """The linear model's least damping ratio at the speed is that of the python-control
+    model of the rotor on its film blocks; were it negative (oil whip), the linear model
+    would have no settled orbit, and the check says it does not hold whatever the two runs
+    show over their length."""
+    import dataclasses
+
+    import numpy as np
+
+    from stabkit.fe import fe_rotor_bearing_model
+
+    model = short_model(unbalance=1e-6)
+    p = check_speed(model, 0.03, **{**RUN, "revolutions": 1})
+    films = model.equilibrium().films
+    poles = np.linalg.eigvals(np.asarray(fe_rotor_bearing_model(model.rotor, model.speed,
+                                                                films).A))
+    zeta = np.min(-poles.real / np.abs(poles))
+    assert p.linear_damping_ratio == pytest.approx(zeta, rel=1e-8) and p.agrees
+    whirling = dataclasses.replace(p, linear_damping_ratio=-0.01)
+    assert not whirling.agrees and "the linear model is unstable" in whirling.finding
