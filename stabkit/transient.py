@@ -811,10 +811,16 @@ class TransientModel:
         n = _count("steps per revolution", steps_per_revolution, 4)
         if not self.unbalance:
             return np.zeros(self.rotor.n_dof), np.zeros(self.rotor.n_dof)
-        warped = self.speed * (1.0 + float(frequency_error(2 * np.pi / n)))
-        X = self.rotor.harmonic_response(self.unbalance_force, self.speed, warped,
-                                         bearings=self.linear_bearings()).ravel()
+        warped, X = self._warped_response(n)
+        X = X.ravel()
         return X.real, (1j * warped * X).real
+
+    def _warped_response(self, n: int) -> tuple[float, np.ndarray]:
+        """(w~ [rad/s], the linear model's unbalance response there (n_nodes, 4)): the
+        steady orbit of the discrete model with n steps per revolution."""
+        warped = self.speed * (1.0 + float(frequency_error(2 * np.pi / n)))
+        return warped, self.rotor.harmonic_response(self.unbalance_force, self.speed,
+                                                    warped, bearings=self.linear_bearings())
 
     def step_error(self, steps_per_revolution: int) -> float:
         """Relative error of the linear model's steady unbalance orbit due to the step.
@@ -838,11 +844,8 @@ class TransientModel:
         n = _count("steps per revolution", steps_per_revolution, 4)
         if not self.unbalance:
             return 0.0
-        warped = self.speed * (1.0 + float(frequency_error(2 * np.pi / n)))
-        bearings = self.linear_bearings()
         Q = self.harmonic_response()[:, :2]
-        Qt = self.rotor.harmonic_response(self.unbalance_force, self.speed, warped,
-                                          bearings=bearings)[:, :2]
+        Qt = self._warped_response(n)[1][:, :2]
         return float(np.abs(Qt - Q).max() / np.abs(Q).max())
 
     def _steps(self, steps_per_revolution, harmonic: int, tol_f: float,
