@@ -316,14 +316,12 @@ class NewmarkHistory:
 class _Step:
     """The Newmark step condensed on the support coordinates (module docstring)."""
 
-    def __init__(self, M, D, K, dt: float, dofs: np.ndarray) -> None:
+    def __init__(self, M, D, K, dt: float, B: np.ndarray) -> None:
         self.M, self.D, self.dt = M, D, dt
         self.lu = sla.lu_factor(K + 4.0 / dt**2 * M + 2.0 / dt * D)
-        B = np.zeros((M.shape[0], dofs.size))
-        B[dofs, np.arange(dofs.size)] = 1.0
         self.X = sla.lu_solve(self.lu, B)
-        self.F = self.X[dofs]
-        self.eye = np.eye(dofs.size)
+        self.F = B.T @ self.X
+        self.eye = np.eye(B.shape[1])
 
     def linear_part(self, f: np.ndarray, q, v, a) -> np.ndarray:
         """q_lin = S^-1 r_n for the external force f at t_{n+1}."""
@@ -439,8 +437,8 @@ def _count(name: str, value, low: int) -> int:
 def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
             supports: Sequence, q0, v0, dt: float, steps: int, *,
             record: Sequence[int] | None = None, tol: float = 1e-9,
-            max_iterations: int = 20, description: str = "Newmark time integration"
-            ) -> NewmarkHistory:
+            max_iterations: int = 20, description: str = "Newmark time integration",
+            connectivity=None) -> NewmarkHistory:
     """Newmark average acceleration with Newton-Raphson on nonlinear supports.
 
     Integrates M q'' + D q' + K q = load(t) + sum_s B_s f_s(u_s, u_s') (module docstring).
@@ -470,6 +468,10 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
         Newton iterations per step.
     description : str
         Label of the progress bar.
+    connectivity : array_like (n, 2 len(supports)), optional
+        B: support s sees u_s = B_s^T q and puts B_s f_s on the structure (+1 at the
+        journal's x, y and -1 at those of a floating bush, e.g.); by default +1 at the
+        translations of each support's node.
 
     Returns
     -------
@@ -494,17 +496,19 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
         raise InputError(f"initial displacements and velocities must be finite vectors of "
                          f"length {n}.")
     rec = np.arange(n) if record is None else np.asarray(record, dtype=int)
-    dofs = np.array([4 * s.node + k for s in supports for k in (0, 1)], dtype=int)
-    if dofs.size and (dofs.min() < 0 or dofs.max() >= n or np.unique(dofs).size < dofs.size):
-        raise InputError(f"support nodes must be distinct nodes of the structure (0 to "
-                         f"{n // 4 - 1}), got {[s.node for s in supports]}.")
+    B = _connectivity(supports, n) if connectivity is None else np.asarray(connectivity,
+                                                                          dtype=float)
+    if B.shape != (n, 2 * len(supports)):
+        raise InputError(f"connectivity must be a {n} x {2 * len(supports)} matrix (two "
+                         f"columns per support), got shape {B.shape}.")
+    Bt = B.T
     t0 = _time.perf_counter()
     with _one_blas_thread():
-        step = _Step(M, D, K, dt, dofs)
-        _check_all(supports, q[dofs], 0.0)
-        f = _forces(supports, q[dofs], v[dofs]) if supports else np.zeros(0)
+        step = _Step(M, D, K, dt, B)
+        _check_all(supports, Bt @ q, 0.0)
+        f = _forces(supports, Bt @ q, Bt @ v) if supports else np.zeros(0)
         lin = _Linearisation(f, *_blocks(supports), np.zeros_like(f))
-        a = np.linalg.solve(M, load(0.0) - D @ v - K @ q + _scatter(f, dofs, n))
+        a = np.linalg.solve(M, load(0.0) - D @ v - K @ q + B @ f)
         out_q, out_v = np.empty((steps + 1, rec.size)), np.empty((steps + 1, rec.size))
         out_f = np.empty((steps + 1, len(supports), 2))
         its, err = np.zeros(steps, dtype=int), np.zeros(steps)
@@ -514,12 +518,12 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
             t = (k + 1) * dt
             q_lin = step.linear_part(load(t), q, v, a)
             if supports:
-                lin, its[k], res = _newton(step, supports, q_lin[dofs], q[dofs], v[dofs],
+                lin, its[k], res = _newton(step, supports, Bt @ q_lin, Bt @ q, Bt @ v,
                                            lin, tol, max_iterations, t)
                 f = lin.f
                 res_max = max(res_max, res)
             q_new = q_lin + step.X @ f
-            _check_all(supports, q_new[dofs], t)
+            _check_all(supports, Bt @ q_new, t)
             a_new = 4.0 / dt**2 * (q_new - q) - 4.0 / dt * v - a
             v = 2.0 / dt * (q_new - q) - v
             err[k] = dt**2 / 12.0 * np.abs(a_new - a)[rec].max()
@@ -529,10 +533,15 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
                           _time.perf_counter() - t0)
 
 
-def _scatter(f: np.ndarray, dofs: np.ndarray, n: int) -> np.ndarray:
-    out = np.zeros(n)
-    out[dofs] = f
-    return out
+def _connectivity(supports, n: int) -> np.ndarray:
+    """B with +1 at the translations of each support's node (distinct nodes)."""
+    dofs = np.array([4 * s.node + k for s in supports for k in (0, 1)], dtype=int)
+    if dofs.size and (dofs.min() < 0 or dofs.max() >= n or np.unique(dofs).size < dofs.size):
+        raise InputError(f"support nodes must be distinct nodes of the structure (0 to "
+                         f"{n // 4 - 1}), got {[s.node for s in supports]}.")
+    B = np.zeros((n, dofs.size))
+    B[dofs, np.arange(dofs.size)] = 1.0
+    return B
 
 
 # ----------------------------------------------------------------------------- model
