@@ -127,7 +127,7 @@ import scipy.linalg as sla
 from .bearing import JournalBearing
 from .errors import ConvergenceError, InputError, JournalContact
 from .errors import positive as _positive
-from .fe import FERotor, LinearBearing, _node
+from .fe import FERotor, LinearBearing, _node, _per_node
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .film.incompressible import (
@@ -138,6 +138,7 @@ from .film.incompressible import (
     equilibrium,
     minimum_film_thickness,
 )
+from .models import _matrix2, _support_stiffness
 from .progress import progress
 from .spectrum import FullSpectrum, Orbit
 
@@ -593,6 +594,9 @@ class StaticEquilibrium:
         Newton iterations on the whole rotor (after the per-bearing equilibria).
     residual : float
         max |K q - f_s - B f| / max |f| at the end [-].
+    bush_position : dict int -> ndarray (2,)
+        Position (x, y) of the floating bush at each bearing node on a support [m]; the
+        journal's position in its film (:attr:`position`) is relative to it.
     """
 
     deflection: np.ndarray
@@ -602,6 +606,7 @@ class StaticEquilibrium:
     films: dict
     iterations: int
     residual: float
+    bush_position: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         """Plain-Python form (SI units) for JSON."""
@@ -610,6 +615,7 @@ class StaticEquilibrium:
                 "eccentricity": {j: e.tolist() for j, e in self.eccentricity.items()},
                 "force": {j: f.tolist() for j, f in self.force.items()},
                 "films": {j: f.to_dict() for j, f in self.films.items()},
+                "bush_position": {j: p.tolist() for j, p in self.bush_position.items()},
                 "iterations": self.iterations, "residual": self.residual}
 
     def plot(self, ax=None, z=None):
@@ -691,6 +697,19 @@ class TransientModel:
     grid : (int, int) or None
         Film grid of every oil bearing (:data:`TRANSIENT_GRID`); None keeps each bearing's
         own grid.
+    bush_mass : float or mapping, optional
+        Mass m_b [kg] of a floating bush round each bearing (or per bearing node), which
+        carries the film and sits on the support below; None for films in rigid housings.
+    support_stiffness, support_damping : float, array_like (2, 2) or mapping, optional
+        k_e [N/m] and c_e [N s/m] between each bush and the housing (an O-ring, a squeeze
+        film as its coefficients), given with ``bush_mass``.
+
+    Notes
+    -----
+    With bushes the structure has two more coordinates per bearing, the bush's x and y
+    (after the rotor's), with M = m_b I, K = k_e and C = c_e; a film acts on the journal
+    relative to its bush (connectivity +1 at the journal, -1 at the bush), and its
+    position, eccentricity and contact are those of the journal in the bush.
 
     Examples
     --------
@@ -706,6 +725,9 @@ class TransientModel:
     static_force: np.ndarray | None = None
     unbalance: tuple[Unbalance, ...] = ()
     grid: tuple[int, int] | None = TRANSIENT_GRID
+    bush_mass: float | Mapping | None = None
+    support_stiffness: object = None
+    support_damping: object = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.rotor, FERotor):
@@ -727,6 +749,46 @@ class TransientModel:
             _node(u.node, self.rotor.n_nodes, "unbalance")
         object.__setattr__(self, "unbalance", unb)
         object.__setattr__(self, "grid", _check_grid(self.grid))
+        self.bushes                                     # validated here
+
+    @cached_property
+    def bushes(self) -> dict[int, tuple[float, np.ndarray, np.ndarray]]:
+        """Bearing node -> (m_b [kg], k_e (2, 2) [N/m], c_e (2, 2) [N s/m]) of each bush;
+        empty for rigid housings."""
+        parts = (self.bush_mass, self.support_stiffness, self.support_damping)
+        if all(p is None for p in parts):
+            return {}
+        if any(p is None for p in parts):
+            raise InputError("bush_mass, support_stiffness and support_damping must be "
+                             "given together (or none of them for rigid housings).")
+        nodes = self.bearing_nodes
+        out = {}
+        for j, m, k, c in zip(nodes, *(_per_node(name, v, nodes) for name, v in (
+                ("bush mass", self.bush_mass), ("support stiffness", self.support_stiffness),
+                ("support damping", self.support_damping))), strict=True):
+            out[j] = (_positive("bush mass", m, "kg"), _support_stiffness(k),
+                      _matrix2("support damping", c))
+        return out
+
+    @property
+    def n_coordinates(self) -> int:
+        """Coordinates of the structure: the rotor's and two per bush."""
+        return self.rotor.n_dof + 2 * len(self.bushes)
+
+    def _bush_dofs(self, node: int) -> slice:
+        k = list(self.bushes).index(node)
+        return slice(self.rotor.n_dof + 2 * k, self.rotor.n_dof + 2 * k + 2)
+
+    @cached_property
+    def connectivity(self) -> np.ndarray:
+        """B (n_coordinates, 2 n_bearings): a film sees its journal (+1) relative to its
+        bush (-1) and acts on both through B."""
+        B = np.zeros((self.n_coordinates, 2 * len(self.bearings)))
+        for k, j in enumerate(self.bearing_nodes):
+            B[4 * j:4 * j + 2, 2 * k:2 * k + 2] = np.eye(2)
+            if j in self.bushes:
+                B[self._bush_dofs(j), 2 * k:2 * k + 2] = -np.eye(2)
+        return B
 
     @property
     def bearing_nodes(self) -> tuple[int, ...]:
@@ -746,9 +808,19 @@ class TransientModel:
 
     @cached_property
     def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(M, C + Omega G, K) of the rotor."""
+        """(M, C + Omega G, K) of the rotor, with the bushes on their supports."""
         m = self.rotor.assemble()
-        return m.M, m.C + self.speed * m.G, m.K
+        M, D, K = m.M, m.C + self.speed * m.G, m.K
+        if not self.bushes:
+            return M, D, K
+        pad = [(0, 2 * len(self.bushes))] * 2
+        M, D, K = (np.pad(a, pad) for a in (M, D, K))
+        for j, (mb, ke, ce) in self.bushes.items():
+            b = self._bush_dofs(j)
+            M[b, b] += mb * np.eye(2)
+            K[b, b] += ke
+            D[b, b] += ce
+        return M, D, K
 
     @cached_property
     def unbalance_force(self) -> np.ndarray:
@@ -759,8 +831,10 @@ class TransientModel:
         return f
 
     def load(self, t: float) -> np.ndarray:
-        """External force at time t: static loads plus unbalance [N, N m]."""
-        return self.static_force + (self.unbalance_force * np.exp(1j * self.speed * t)).real
+        """External force at time t: static loads plus unbalance [N, N m] (none on the
+        bushes)."""
+        f = self.static_force + (self.unbalance_force * np.exp(1j * self.speed * t)).real
+        return np.pad(f, (0, 2 * len(self.bushes))) if self.bushes else f
 
     def equilibrium(self) -> StaticEquilibrium:
         """Static equilibrium under :attr:`static_force` (computed once)."""
@@ -775,11 +849,31 @@ class TransientModel:
         """The films' eight coefficients at the static equilibrium, as LinearBearings."""
         return [LinearBearing.from_film(j, f) for j, f in self.equilibrium().films.items()]
 
-    def harmonic_response(self) -> np.ndarray:
+    def harmonic_response(self, frequency: float | None = None) -> np.ndarray:
         """Steady unbalance response of the linear model about the equilibrium,
-        (n_nodes, 4) phasors [m, rad] (:meth:`FERotor.harmonic_response`)."""
-        return self.rotor.harmonic_response(self.unbalance_force, self.speed,
-                                            bearings=self.linear_bearings())
+        (n_nodes, 4) phasors [m, rad].
+
+        Solves (K + B K_f B^T + i w (C + Omega G + B C_f B^T) - w^2 M) Q = F_u, the films'
+        eight coefficients K_f, C_f at the equilibrium (without bushes,
+        :meth:`FERotor.harmonic_response` on :meth:`linear_bearings`).
+
+        Parameters
+        ----------
+        frequency : float, optional
+            Excitation frequency w [rad/s]; the speed by default.
+        """
+        return self._response(frequency)[:self.rotor.n_dof].reshape(-1, 4)
+
+    def _response(self, frequency: float | None = None) -> np.ndarray:
+        """The unbalance response of every coordinate, bushes included (complex)."""
+        w = self.speed if frequency is None else frequency
+        M, D, K = self.matrices
+        B = self.connectivity
+        films = [self.equilibrium().films[j] for j in self.bearing_nodes]
+        Kf, Cf = (sla.block_diag(*(getattr(f, a) for f in films)) for a in ("K", "C"))
+        Z = K + B @ Kf @ B.T + 1j * w * (D + B @ Cf @ B.T) - w**2 * M
+        F = np.pad(self.unbalance_force, (0, self.n_coordinates - self.rotor.n_dof))
+        return np.linalg.solve(Z, F)
 
     def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
         """Fresh supports of the bearings: FilmSupport (oil, nonlinear) or LinearSupport
@@ -814,22 +908,20 @@ class TransientModel:
 
         Returns
         -------
-        (ndarray (n_dof,), ndarray (n_dof,))
+        (ndarray (n_coordinates,), ndarray (n_coordinates,))
             Re X [m, rad] and Re(i w~ X) [m/s, rad/s].
         """
         n = _count("steps per revolution", steps_per_revolution, 4)
         if not self.unbalance:
-            return np.zeros(self.rotor.n_dof), np.zeros(self.rotor.n_dof)
+            return np.zeros(self.n_coordinates), np.zeros(self.n_coordinates)
         warped, X = self._warped_response(n)
-        X = X.ravel()
         return X.real, (1j * warped * X).real
 
     def _warped_response(self, n: int) -> tuple[float, np.ndarray]:
-        """(w~ [rad/s], the linear model's unbalance response there (n_nodes, 4)): the
-        steady orbit of the discrete model with n steps per revolution."""
+        """(w~ [rad/s], the linear model's unbalance response there, every coordinate):
+        the steady orbit of the discrete model with n steps per revolution."""
         warped = self.speed * (1.0 + float(frequency_error(2 * np.pi / n)))
-        return warped, self.rotor.harmonic_response(self.unbalance_force, self.speed,
-                                                    warped, bearings=self.linear_bearings())
+        return warped, self._response(warped)
 
     def step_error(self, steps_per_revolution: int) -> float:
         """Relative error of the linear model's steady unbalance orbit due to the step.
@@ -854,7 +946,7 @@ class TransientModel:
         if not self.unbalance:
             return 0.0
         Q = self.harmonic_response()[:, :2]
-        Qt = self._warped_response(n)[1][:, :2]
+        Qt = self._warped_response(n)[1][:self.rotor.n_dof].reshape(-1, 4)[:, :2]
         return float(np.abs(Qt - Q).max() / np.abs(Q).max())
 
     def _steps(self, steps_per_revolution, harmonic: int, tol_f: float,
@@ -944,12 +1036,15 @@ class TransientModel:
             raise InputError(f"start must be one of {', '.join(map(repr, _STARTS))}, got "
                              f"{start!r}.")
         eq = self.equilibrium()
-        q0, v0 = eq.deflection.ravel(), np.zeros(self.rotor.n_dof)
+        q0 = np.concatenate([eq.deflection.ravel()]
+                            + [eq.bush_position[j] for j in self.bushes])
+        v0 = np.zeros(self.n_coordinates)
         if start == "harmonic":
             dq, v0 = self.harmonic_start(n_rev)
             q0 = q0 + dq
         supports = self.supports(linear, contact_limit)
-        record = np.array([4 * j + k for j in range(self.rotor.n_nodes) for k in (0, 1)])
+        record = np.concatenate([[4 * j + k for j in range(self.rotor.n_nodes) for k in (0, 1)],
+                                 np.arange(self.rotor.n_dof, self.n_coordinates)]).astype(int)
         M, D, K = self.matrices
         kind = "linear" if linear else "nonlinear"
         if tol is None:
@@ -957,13 +1052,16 @@ class TransientModel:
             tol = 1e-5 * min(clearances) if clearances else 1e-9
         hist = newmark(M, D, K, self.load, supports, q0, v0, dt, steps, record=record,
                        tol=tol, max_iterations=max_iterations,
-                       description=f"{kind} transient, {steps} steps")
+                       description=f"{kind} transient, {steps} steps",
+                       connectivity=self.connectivity)
+        rotor = 2 * self.rotor.n_nodes
+        bush = hist.q[:, rotor:].reshape(steps + 1, -1, 2) if self.bushes else None
         return TransientResult(self, linear, n_rev, h,
                                float(frequency_error(2 * np.pi * h / n_rev)),
                                self.step_error(n_rev), hist.time,
-                               hist.q.reshape(steps + 1, -1, 2), hist.forces,
+                               hist.q[:, :rotor].reshape(steps + 1, -1, 2), hist.forces,
                                hist.iterations, hist.residual, hist.local_error,
-                               sum(s.solves for s in supports), hist.elapsed, start)
+                               sum(s.solves for s in supports), hist.elapsed, start, bush)
 
 
 def _steps_needed(harmonic: int, tol: float) -> int:
@@ -975,26 +1073,28 @@ def _steps_needed(harmonic: int, tol: float) -> int:
 
 
 def _static_equilibrium(model: TransientModel) -> StaticEquilibrium:
-    """Per-bearing equilibria under the pinned-rotor reactions, then Newton on the rotor."""
-    rotor, f = model.rotor, model.static_force
-    _, _, K = model.matrices
+    """Per-bearing equilibria under the pinned-rotor reactions, then Newton on the rotor
+    (and the bushes on their supports)."""
+    rotor, f_rotor = model.rotor, model.static_force
+    K = model.matrices[2]
+    n = rotor.n_dof
     nodes = model.bearing_nodes
     dofs = np.array([4 * j + k for j in nodes for k in (0, 1)])
     reactions = np.zeros(dofs.size)
-    if np.any(f):
-        q_pin = rotor.static_deflection(f, pinned=nodes).ravel()
-        reactions = (K @ q_pin - f)[dofs]
+    if np.any(f_rotor):
+        q_pin = rotor.static_deflection(f_rotor, pinned=nodes).ravel()
+        reactions = (K[:n, :n] @ q_pin - f_rotor)[dofs]
     supports = model.supports(linear=False)
     u = np.concatenate([_start_position(model, j, reactions[2 * k:2 * k + 2])
                         for k, j in enumerate(nodes)])
-    B = np.zeros((rotor.n_dof, dofs.size))
-    B[dofs, np.arange(dofs.size)] = 1.0
+    B = model.connectivity
+    f = np.pad(f_rotor, (0, model.n_coordinates - n))
     fb = _static_forces(supports, u)
     Kf = _blocks(supports)[0]
     q = np.linalg.solve(K + B @ Kf @ B.T, f + B @ (fb + Kf @ u))
     scale = max(np.abs(f).max(), 1.0)
     for it in range(1, 31):
-        u = q[dofs]
+        u = B.T @ q
         fb = _static_forces(supports, u)
         R = f + B @ fb - K @ q
         res = float(np.abs(R).max() / scale)
@@ -1015,7 +1115,9 @@ def _static_equilibrium(model: TransientModel) -> StaticEquilibrium:
         ecc[j] = pos[j] / c
         _, Kj, Cj = coefficients_at(model.problems[j], *ecc[j], boundary=False)
         films[j] = FilmCoefficients(Kj, Cj, speed=model.speed)
-    return StaticEquilibrium(q.reshape(-1, 4), pos, ecc, force, films, it - 1, res)
+    bush = {j: q[model._bush_dofs(j)].copy() for j in model.bushes}
+    return StaticEquilibrium(q[:n].reshape(-1, 4), pos, ecc, force, films, it - 1, res,
+                             bush)
 
 
 def _static_forces(supports, u: np.ndarray) -> np.ndarray:
@@ -1081,6 +1183,9 @@ class TransientResult:
         Wall time of the integration [s].
     start : str
         Initial state, "rest" or "harmonic" (:meth:`TransientModel.simulate`).
+    bush_displacement : ndarray (n + 1, n_bushes, 2) or None
+        x and y of each floating bush, in the order of the bearing nodes [m]; None for
+        rigid housings.
     """
 
     model: TransientModel
@@ -1098,6 +1203,7 @@ class TransientResult:
     film_solves: int
     elapsed: float
     start: str = "rest"
+    bush_displacement: np.ndarray | None = None
     _boundaries: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -1125,7 +1231,8 @@ class TransientResult:
         end = self.time.size - 1
         return slice(end - r * self.steps_per_revolution, end)
 
-    def orbit(self, node: int, revolutions: int | None = None) -> Orbit:
+    def orbit(self, node: int, revolutions: int | None = None,
+              relative: bool = False) -> Orbit:
         """The orbit of a node over the last ``revolutions`` whole revolutions.
 
         Parameters
@@ -1135,16 +1242,28 @@ class TransientResult:
         revolutions : int, optional
             Number of revolutions; by default the whole revolutions of the second half of
             the record (the settled part; check :attr:`Orbit.periodicity`).
+        relative : bool
+            At a bearing node in a floating bush, the journal's motion in the bush (what
+            its film sees) instead of its motion in space; the same without a bush.
 
         Returns
         -------
         Orbit
-            With the bore's contact outline at an oil-bearing node.
+            With the bore's contact outline at an oil-bearing node (for the motion in the
+            bore: not for the absolute orbit of a journal in a bush).
         """
         j = _node(node, self.model.rotor.n_nodes, "orbit")
         s = self._window(revolutions)
-        return Orbit(self.time[s], self.displacement[s, j, 0], self.displacement[s, j, 1],
-                     self.model.speed, j, self._boundary(j), self.label)
+        x, y = self.displacement[s, j, 0], self.displacement[s, j, 1]
+        boundary = self._boundary(j)
+        if j in self.model.bushes:
+            if relative:
+                k = list(self.model.bushes).index(j)
+                x = x - self.bush_displacement[s, k, 0]
+                y = y - self.bush_displacement[s, k, 1]
+            else:
+                boundary = None
+        return Orbit(self.time[s], x, y, self.model.speed, j, boundary, self.label)
 
     def _boundary(self, node: int) -> np.ndarray | None:
         b = self.model.bearings.get(node)

@@ -367,3 +367,91 @@ def test_bad_simulation_arguments():
     result = model.simulate(0.05, linear=True)
     with pytest.raises(InputError, match="whole revolutions"):
         result.orbit(0, 10)
+
+
+# --- floating bushes on supports -----------------------------------------------------------
+
+def bush_model(unbalance=1e-5, **support):
+    r = short_rotor()
+    b = viana2022.bearing("elliptical", 0.25)
+    kwargs = {"bush_mass": 0.05, "support_stiffness": 2e6, "support_damping": 500.0}
+    kwargs.update(support)
+    return TransientModel(r, 2 * np.pi * 50, {0: b, 6: b},
+                          r.gravity_force() + r.point_force(3, fy=-150.0),
+                          (Unbalance(3, unbalance),), **kwargs)
+
+
+def test_bush_equilibrium_and_response_against_the_python_control_model():
+    """With each film in a 50 g bush on a 2 N/um, 500 N s/m support: the bush sits where
+    its support carries the film force, the films carry the pinned-rotor reactions, and the
+    unbalance response of the augmented matrices equals the frequency response of the
+    python-control model of the rotor on film, bush and support blocks
+    (fe_rotor_bearing_model) at the journals, the disk and the bushes."""
+    import control as ct
+
+    from stabkit.fe import fe_rotor_bearing_model
+
+    model = bush_model()
+    eq = model.equilibrium()
+    for j in (0, 6):
+        scale = np.abs(eq.force[j]).max()
+        np.testing.assert_allclose(2e6 * eq.bush_position[j], -eq.force[j], rtol=0,
+                                   atol=1e-9 * scale)
+    rigid = short_model()
+    for j in (0, 6):
+        ref = rigid.equilibrium()
+        np.testing.assert_allclose(eq.force[j], ref.force[j], rtol=0,
+                                   atol=1e-6 * np.abs(ref.force[j]).max())
+        np.testing.assert_allclose(eq.position[j], ref.position[j], rtol=0,
+                                   atol=1e-6 * np.abs(ref.position[j]).max())
+    sys = fe_rotor_bearing_model(model.rotor, model.speed, eq.films, 0.05, 2e6, 500.0)
+    H = ct.frequency_response(sys, [model.speed]).complex[..., 0]
+    F = model.unbalance_force[4 * 3:4 * 3 + 2]
+    out = dict(zip(sys.output_labels, H @ F, strict=True))
+    Q = model.harmonic_response()
+    full = model._response()
+    for j in (0, 3, 6):
+        np.testing.assert_allclose(Q[j, :2], [out[f"x_{j}"], out[f"y_{j}"]], rtol=1e-8)
+    for j in (0, 6):
+        np.testing.assert_allclose(full[model._bush_dofs(j)], [out[f"xb_{j}"], out[f"yb_{j}"]],
+                                   rtol=1e-8)
+
+
+def test_bush_linear_run_is_periodic_and_nonlinear_tends_to_it():
+    """Started on the discrete steady orbit, the linear run with bushes repeats itself; at a
+    1 g mm unbalance the Reynolds film between journal and bush gives the same motion to
+    1e-3, in space and relative to the bush; the bore outline belongs to the relative
+    orbit only."""
+    model = bush_model(unbalance=1e-6)
+    n = 56
+    T = 2 * np.pi / model.speed
+    lin = model.simulate(3 * T, linear=True, steps_per_revolution=n, start="harmonic")
+    z = lin.displacement[:, :, 0] + 1j * lin.displacement[:, :, 1]
+    assert np.abs(z[2 * n:3 * n] - z[:n]).max() < 1e-9 * np.abs(z - z.mean(axis=0)).max()
+    assert lin.bush_displacement.shape == (3 * n + 1, 2, 2)
+    nl = model.simulate(3 * T, steps_per_revolution=n, start="harmonic")
+    for relative in (False, True):
+        a, b = nl.orbit(0, 2, relative=relative), lin.orbit(0, 2, relative=relative)
+        assert rel_diff(whirl(a), whirl(b)) < 1e-3
+    assert nl.orbit(0, relative=True).boundary is not None
+    assert nl.orbit(0).boundary is None
+
+
+def test_a_stiff_support_is_the_rigid_housing():
+    """A 1e10 N/m support under a 1 g bush moves the orbits of the short rotor by less than
+    1e-3 of their size (its 0.3 um static sag aside)."""
+    stiff = bush_model(bush_mass=1e-3, support_stiffness=1e10, support_damping=1e3)
+    rigid = short_model()
+    a, b = stiff.harmonic_response(), rigid.harmonic_response()
+    assert np.abs(a[:, :2] - b[:, :2]).max() < 1e-3 * np.abs(b[:, :2]).max()
+
+
+@pytest.mark.parametrize("support, match", [
+    ({"support_damping": None}, "given together"),
+    ({"bush_mass": -1.0}, "bush mass must be"),
+    ({"support_stiffness": 1e12}, "stiffer than any physical support"),
+    ({"bush_mass": {0: 0.05}}, "bearing nodes"),
+])
+def test_bad_bush_input(support, match):
+    with pytest.raises(InputError, match=match):
+        bush_model(**support)
