@@ -67,7 +67,7 @@ def main() -> None:
     design = load_design(bundled_example("viana2022"))
     t, flex = timed(lambda: flexible_stability(design), runs=3)
     print(f"flexible rotor over speed (stabkit/examples/viana2022.toml, films on their own "
-          f"192 x 12 grid at {len(flex.system.films)} speeds, threshold and 27-speed "
+          f"192 x 12 grid at {len(flex.system.models)} speeds, threshold and 27-speed "
           f"Campbell): {t:6.2f} s; onset {flex.threshold.speed * 30 / np.pi:,.0f} rpm, "
           f"critical speeds {(flex.critical_speeds / 2 / np.pi).round(2)} Hz")
 

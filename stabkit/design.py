@@ -318,11 +318,12 @@ SECTIONS: tuple[Section, ...] = (
             "C = alpha M + beta K, on two equal [bearing] at shaft.bearing_nodes, with the "
             "rigid disks of [[disk]]; it needs a [bearing] with an oil [lubricant] (not "
             "[film]), and the load on each bearing comes from the rotor: the weight of shaft "
-            "and disks and the disk forces, along -y; the point-mass analyses (map, "
-            "threshold, rules, optimiser) use half the rotor mass and the mean bearing load "
-            "(half the total static force), at which the film is solved; the "
-            "[nonlinear_check] integrates the full FE rotor in time, each bearing under its "
-            "own reaction", alternative="rotor", offers="a flexible rotor in [shaft]"),
+            "and disks and the disk forces, along -y; the point-mass analyses (map, rules, "
+            "optimiser) use half the rotor mass and the mean bearing load (half the total "
+            "static force), at which the film is solved; the modes, the threshold and the "
+            "[nonlinear_check] use the full FE rotor, each bearing under its own reaction "
+            "and, with [bush] and [support], in a floating bush on that support",
+            alternative="rotor", offers="a flexible rotor in [shaft]"),
     Section("disk", False, "rigid disks on the nodes of the [shaft], one [[disk]] entry "
             "each (an array of tables): a uniform annular disk of a diameter, an axial length "
             "and a bore, with an unbalance and a static force on its node along -y (with "
@@ -779,7 +780,8 @@ class Design:
         -------
         TransientModel
             :attr:`fe_rotor` at ``speed`` with :attr:`bearing` at both
-            :attr:`bearing_nodes`, :attr:`static_force` and :attr:`unbalance`.
+            :attr:`bearing_nodes`, :attr:`static_force` and :attr:`unbalance`; with
+            ``[bush]`` and ``[support]``, each film in a bush of that mass on that support.
 
         Raises
         ------
@@ -791,8 +793,11 @@ class Design:
                              "describe the rotor in [shaft] instead of [rotor].")
         if grid is None:
             grid = TRANSIENT_GRID if self.nonlinear is None else self.nonlinear.grid
+        bush = {} if self.rigid_support else {
+            "bush_mass": self.bush_mass, "support_stiffness": self.support_stiffness,
+            "support_damping": self.support_damping}
         return TransientModel(self.fe_rotor, speed, {j: self.bearing for j in self.bearing_nodes},
-                              self.static_force, self.unbalance, grid)
+                              self.static_force, self.unbalance, grid, **bush)
 
     def to_dict(self) -> dict:
         """Plain-Python form (SI units) for JSON output."""
@@ -889,7 +894,7 @@ def _section(name: str) -> Section:
 
 def _check_sections(data: dict) -> None:
     """Unknown, malformed and missing sections; one of two alternatives ([rotor] or
-    [shaft], [film] or [bearing]); a [bearing] with [shaft], [film] or [bush] not; sections that need another
+    [shaft], [film] or [bearing]); a [bearing] with [shaft], [film] not; sections that need another
     ([lubricant] with [bearing], [bush] with [support], [[disk]] with [shaft])."""
     names = [s.name for s in SECTIONS]
     for name, table in data.items():
@@ -910,10 +915,6 @@ def _check_sections(data: dict) -> None:
         raise InputError("film: [film] is given with [shaft]; a flexible rotor needs its "
                          "bearing film solved, so give [bearing] and an oil [lubricant] "
                          "instead of the film coefficients.")
-    if "shaft" in data and "bush" in data:
-        raise InputError("bush: [bush] is given with [shaft]; a flexible rotor is rigidly "
-                         "mounted in its bearings (its time integration has no bush), so "
-                         "leave out [bush] and [support].")
     if "shaft" in data and "bearing" not in data:
         raise InputError("[bearing]: required section is missing with [shaft]; a flexible "
                          "rotor needs a journal bearing whose film is solved, give [bearing] "

@@ -90,7 +90,7 @@ from .stability import Mode, damping_ratio
 
 __all__ = ["STEEL", "Disk", "FECampbell", "FEMatrices", "FEMode", "FEModes", "FERotor",
            "LinearBearing", "Material", "Shaft", "beam_element", "cowper_shear_coefficient",
-           "fe_rotor_bearing_model", "fe_rotor_model"]
+           "fe_rotor_bearing_model", "fe_rotor_model", "structure_modes"]
 
 _COORDS = ("x", "y", "theta_x", "theta_y")
 _RATES = ("vx", "vy", "theta_vx", "theta_vy")
@@ -710,20 +710,8 @@ class FERotor:
         """
         omega = _finite("speed", speed, "rad/s")
         m, free, bearing_nodes = self._supported(bearings, pinned, clamped)
-        sub = np.ix_(free, free)
-        with _one_blas_thread():             # small dense problems: one thread is fastest
-            A = _state_matrix(m.M[sub], (m.C + omega * m.G)[sub], m.K[sub])
-            w, V = np.linalg.eig(A)
-        scale = max(np.abs(w).max(), 1.0)
-        keep = np.flatnonzero(w.imag >= -1e-12 * scale)
-        keep = keep[np.lexsort((np.abs(w[keep].imag), np.abs(w[keep])))]
-        shapes = np.zeros((keep.size, self.n_dof), dtype=complex)
-        shapes[:, free] = V[:free.size, keep].T
-        names = [f"n{j}_{c}" for j in range(self.n_nodes) for c in "xy"]
-        modes = [_fe_mode(complex(w[k]), q.reshape(-1, 4), 1e-12 * scale, names)
-                 for k, q in zip(keep, shapes, strict=True)]
-        return FEModes(self, omega, modes, w, bearing_nodes, self._nodes(pinned, "pinned"),
-                       self._nodes(clamped, "clamped"))
+        return structure_modes(self, omega, m.M, m.C + omega * m.G, m.K, free, bearing_nodes,
+                               self._nodes(pinned, "pinned"), self._nodes(clamped, "clamped"))
 
     def campbell(self, speeds, bearings: Sequence[LinearBearing] | Callable = (),
                  pinned: Sequence[int] = (), clamped: Sequence[int] = (),
@@ -753,15 +741,9 @@ class FERotor:
                              "values [rad/s].")
         if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
             raise InputError(f"count must be a positive integer, got {count!r}.")
-        s = np.full((w.size, count), np.nan + 0j)
-        whirl = np.full((w.size, count), "none", dtype=object)
-        for i, speed in enumerate(w):
-            at = bearings(speed) if callable(bearings) else bearings
-            osc = [m for m in self.modes(speed, at, pinned, clamped).modes
-                   if m.mode.whirl != "none"][:count]
-            s[i, :len(osc)] = [m.mode.eigenvalue for m in osc]
-            whirl[i, :len(osc)] = [m.mode.whirl for m in osc]
-        return FECampbell(w, s, whirl)
+        return FECampbell.from_modes(w, [
+            self.modes(speed, bearings(speed) if callable(bearings) else bearings, pinned,
+                       clamped) for speed in w], count)
 
     def unbalance_force(self, node: int, magnitude: float, speed: float,
                         phase: float = 0.0) -> np.ndarray:
@@ -908,6 +890,46 @@ class FERotor:
         q = np.zeros(self.n_dof, dtype=complex)
         q[free] = np.linalg.solve(Z[np.ix_(free, free)], f[free])
         return q.reshape(-1, 4)
+
+
+def structure_modes(rotor: FERotor, speed: float, M, D, K, free=None,
+                    bearing_nodes: tuple[int, ...] = (), pinned: tuple[int, ...] = (),
+                    clamped: tuple[int, ...] = ()) -> FEModes:
+    """Complex modes of M q'' + D q' + K q = 0 for a rotor's structure.
+
+    Parameters
+    ----------
+    rotor : FERotor
+        The rotor, whose coordinates come first in q (the shapes are of those).
+    speed : float
+        Shaft speed [rad/s] (recorded; D holds C + Omega G).
+    M, D, K : ndarray (n, n)
+        Matrices of the rotor (n = rotor.n_dof) or of the rotor and further bodies after
+        its coordinates, such as floating bushes (n > rotor.n_dof), bearings included.
+    free : ndarray of int, optional
+        The coordinates not held at zero; all by default.
+    bearing_nodes, pinned, clamped : tuple of int
+        The supports, recorded in the result.
+
+    Returns
+    -------
+    FEModes
+        Modes with Im(s) >= 0 in order of natural frequency |s|.
+    """
+    n = M.shape[0]
+    free = np.arange(n) if free is None else np.asarray(free)
+    sub = np.ix_(free, free)
+    with _one_blas_thread():             # small dense problems: one thread is fastest
+        w, V = np.linalg.eig(_state_matrix(M[sub], D[sub], K[sub]))
+    scale = max(np.abs(w).max(), 1.0)
+    keep = np.flatnonzero(w.imag >= -1e-12 * scale)
+    keep = keep[np.lexsort((np.abs(w[keep].imag), np.abs(w[keep])))]
+    shapes = np.zeros((keep.size, n), dtype=complex)
+    shapes[:, free] = V[:free.size, keep].T
+    names = [f"n{j}_{c}" for j in range(rotor.n_nodes) for c in "xy"]
+    modes = [_fe_mode(complex(w[k]), q[:rotor.n_dof].reshape(-1, 4), 1e-12 * scale, names)
+             for k, q in zip(keep, shapes, strict=True)]
+    return FEModes(rotor, speed, modes, w, bearing_nodes, pinned, clamped)
 
 
 def _whirl(shape: np.ndarray) -> str:
@@ -1069,6 +1091,27 @@ class FECampbell:
     speeds: np.ndarray
     eigenvalues: np.ndarray
     whirl: np.ndarray
+
+    @classmethod
+    def from_modes(cls, speeds, modes: Sequence[FEModes], count: int = 8) -> FECampbell:
+        """The ``count`` oscillating modes of lowest natural frequency of each FEModes.
+
+        Parameters
+        ----------
+        speeds : ndarray (n,)
+            Speeds [rad/s].
+        modes : sequence of FEModes
+            The modes at each speed.
+        count : int
+            Modes kept at each speed (NaN where fewer oscillate).
+        """
+        s = np.full((len(speeds), count), np.nan + 0j)
+        whirl = np.full((len(speeds), count), "none", dtype=object)
+        for i, at in enumerate(modes):
+            osc = [m for m in at.modes if m.mode.whirl != "none"][:count]
+            s[i, :len(osc)] = [m.mode.eigenvalue for m in osc]
+            whirl[i, :len(osc)] = [m.mode.whirl for m in osc]
+        return cls(np.asarray(speeds, dtype=float), s, whirl)
 
     @property
     def frequencies(self) -> np.ndarray:

@@ -32,18 +32,12 @@ import numpy as np
 from .campbell import CampbellDiagram
 from .errors import InputError
 from .errors import positive as _positive
-from .fe import (
-    FECampbell,
-    FEMode,
-    FEModes,
-    FERotor,
-    LinearBearing,
-    fe_rotor_bearing_model,
-)
+from .fe import FECampbell, FEMode, FEModes, FERotor, fe_rotor_bearing_model
 from .film.coefficients import FilmCoefficients
 from .film.incompressible import _one_blas_thread
 from .progress import progress
 from .stability import ThresholdSpeed, threshold_speed
+from .transient import TransientModel
 
 __all__ = ["FlexibleRotorSystem", "FlexibleSpeedSystem", "FlexibleStability",
            "flexible_stability"]
@@ -56,35 +50,41 @@ limit under which API 684 counts it as critically damped (no critical speed)."""
 
 @dataclass(frozen=True, eq=False)
 class FlexibleRotorSystem:
-    """An FE rotor on linearised films at one speed.
+    """An FE rotor on linearised films (in their bushes, if they float) at one speed.
 
     Attributes
     ----------
-    rotor : FERotor
-        The rotor.
-    speed : float
-        Shaft speed [rad/s].
-    films : dict of int to FilmCoefficients
-        The film of each bearing node at its static equilibrium.
+    transient : TransientModel
+        The rotor on its bearings at the speed; its static equilibrium gives the films.
     """
 
-    rotor: FERotor
-    speed: float
-    films: dict[int, FilmCoefficients]
+    transient: TransientModel
 
     @property
-    def bearings(self) -> list[LinearBearing]:
-        """The films as springs and dampers at their nodes."""
-        return [LinearBearing.from_film(j, f) for j, f in self.films.items()]
+    def rotor(self) -> FERotor:
+        """The rotor."""
+        return self.transient.rotor
+
+    @property
+    def speed(self) -> float:
+        """Shaft speed [rad/s]."""
+        return self.transient.speed
+
+    @property
+    def films(self) -> dict[int, FilmCoefficients]:
+        """The film of each bearing node at its static equilibrium."""
+        return dict(self.transient.equilibrium().films)
 
     def model(self):
-        """The python-control model of the rotor on its film blocks
+        """The python-control model of the rotor on its film (bush and support) blocks
         (:func:`~stabkit.fe.fe_rotor_bearing_model`)."""
-        return fe_rotor_bearing_model(self.rotor, self.speed, self.films)
+        bushes = self.transient.bushes
+        parts = [{j: b[k] for j, b in bushes.items()} if bushes else None for k in range(3)]
+        return fe_rotor_bearing_model(self.rotor, self.speed, self.films, *parts)
 
     def modes(self) -> FEModes:
-        """The rotor's modes on the films (:meth:`FERotor.modes`)."""
-        return self.rotor.modes(self.speed, bearings=self.bearings)
+        """The modes of the linear model (:meth:`TransientModel.modes`)."""
+        return self.transient.modes()
 
 
 @dataclass(eq=False)
@@ -95,12 +95,13 @@ class FlexibleSpeedSystem:
     ----------
     design : Design
         A design with ``[shaft]``.
-    films : dict
-        Speed [rad/s] -> films by bearing node (the cache; filled as speeds are asked for).
+    models : dict
+        Speed [rad/s] -> TransientModel on the bearing's own grid (the cache; its static
+        equilibrium is solved when first asked for).
     """
 
     design: object
-    films: dict = field(default_factory=dict)
+    models: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if getattr(self.design, "fe_rotor", None) is None:
@@ -110,10 +111,9 @@ class FlexibleSpeedSystem:
     def at(self, speed: float) -> FlexibleRotorSystem:
         """The rotor on its films at ``speed`` [rad/s]."""
         w = _positive("speed", speed, "rad/s")
-        if w not in self.films:
-            model = self.design.transient_model(w, grid=self.design.bearing.grid)
-            self.films[w] = dict(model.equilibrium().films)
-        return FlexibleRotorSystem(self.design.fe_rotor, w, self.films[w])
+        if w not in self.models:
+            self.models[w] = self.design.transient_model(w, grid=self.design.bearing.grid)
+        return FlexibleRotorSystem(self.models[w])
 
 
 @dataclass(frozen=True, eq=False)
@@ -289,10 +289,9 @@ def flexible_stability(design, speed_range=None, points: int = 8,
         extra = [w] + ([] if onset.stable_range else [onset.speed])
         speeds = np.unique(np.concatenate([np.linspace(lo, hi, int(campbell_points)),
                                            extra]))
-        for s in progress(speeds, "films over speed"):
-            system.at(s)
-        campbell = design.fe_rotor.campbell(speeds, lambda s: system.at(s).bearings,
-                                            count=count)
+        campbell = FECampbell.from_modes(
+            speeds, [system.at(s).modes() for s in progress(speeds, "films over speed")],
+            count)
         modes = system.at(w).modes()
     return FlexibleStability(w, (lo, hi), onset, modes, campbell, system,
                              time.perf_counter() - t0)

@@ -137,14 +137,18 @@ class SpeedCheck:
 
     @property
     def min_film_thickness(self) -> dict[str, float]:
-        """Smallest film thickness along each orbit [m], at a bearing node (empty
-        elsewhere); negative where the linear orbit leaves the bore."""
+        """Smallest film thickness along each orbit of the journal in its bore (in its
+        bush, if it floats) [m], at a bearing node (empty elsewhere); negative where the
+        linear orbit leaves the bore."""
         if self.geometry is None:
             return {}
         c = self.geometry.clearance
-        return {name: c * float(minimum_film_thickness(self.geometry, o.x / c,
-                                                       o.y / c).min())
-                for name, o in self.orbits.items()}
+        out = {}
+        for name, r in self.results.items():
+            o = r.orbit(self.node, self.revolutions, relative=True)
+            out[name] = c * float(minimum_film_thickness(self.geometry, o.x / c,
+                                                         o.y / c).min())
+        return out
 
     @property
     def periodicity(self) -> dict[str, float]:
@@ -357,8 +361,7 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
                              f"only {r.revolutions} revolutions at "
                              f"{model.speed / (2 * np.pi):.4g} Hz.")
     bearing = model.bearings.get(j)
-    modes = model.rotor.modes(model.speed, bearings=model.linear_bearings()).modes
-    zeta = min(m.mode.damping_ratio for m in modes)
+    zeta = min(m.mode.damping_ratio for m in model.modes().modes)
     return SpeedCheck(model.speed, j, revolutions, results, contact,
                       getattr(bearing, "geometry", None), tol, zeta)
 

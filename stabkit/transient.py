@@ -127,7 +127,7 @@ import scipy.linalg as sla
 from .bearing import JournalBearing
 from .errors import ConvergenceError, InputError, JournalContact
 from .errors import positive as _positive
-from .fe import FERotor, LinearBearing, _node, _per_node
+from .fe import FEModes, FERotor, LinearBearing, _node, _per_node, structure_modes
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .film.incompressible import (
@@ -864,16 +864,28 @@ class TransientModel:
         """
         return self._response(frequency)[:self.rotor.n_dof].reshape(-1, 4)
 
-    def _response(self, frequency: float | None = None) -> np.ndarray:
-        """The unbalance response of every coordinate, bushes included (complex)."""
-        w = self.speed if frequency is None else frequency
+    def _linear_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(M, D + B C_f B^T, K + B K_f B^T): the structure on the films' eight
+        coefficients at the equilibrium."""
         M, D, K = self.matrices
         B = self.connectivity
         films = [self.equilibrium().films[j] for j in self.bearing_nodes]
         Kf, Cf = (sla.block_diag(*(getattr(f, a) for f in films)) for a in ("K", "C"))
-        Z = K + B @ Kf @ B.T + 1j * w * (D + B @ Cf @ B.T) - w**2 * M
+        return M, D + B @ Cf @ B.T, K + B @ Kf @ B.T
+
+    def _response(self, frequency: float | None = None) -> np.ndarray:
+        """The unbalance response of every coordinate, bushes included (complex)."""
+        w = self.speed if frequency is None else frequency
+        M, D, K = self._linear_matrices()
         F = np.pad(self.unbalance_force, (0, self.n_coordinates - self.rotor.n_dof))
-        return np.linalg.solve(Z, F)
+        return np.linalg.solve(K + 1j * w * D - w**2 * M, F)
+
+    def modes(self) -> FEModes:
+        """Modes of the linear model: the rotor (and its bushes on their supports) on the
+        films' eight coefficients at the equilibrium (:func:`stabkit.fe.structure_modes`;
+        without bushes the same as :meth:`FERotor.modes` on :meth:`linear_bearings`)."""
+        return structure_modes(self.rotor, self.speed, *self._linear_matrices(),
+                               bearing_nodes=self.bearing_nodes)
 
     def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
         """Fresh supports of the bearings: FilmSupport (oil, nonlinear) or LinearSupport

@@ -204,9 +204,6 @@ BAD = [
      "[rotor], or a flexible rotor in [shaft]"),
     ("shaft with film", edited(BEARING, FILM), "film", "[bearing]"),
     ("shaft without bearing", edited(BEARING, ""), "[bearing]", "[shaft]"),
-    ("shaft with bush", edited("[nonlinear_check]", '[bush]\nmass = "1 g"\n\n[support]\n'
-                                'stiffness = "1 N/um"\ndamping = "1 N s/m"\n\n'
-                                '[nonlinear_check]'), "bush", "rigidly mounted"),
     ("load with shaft", edited('speed = "35 Hz"\n', 'speed = "35 Hz"\nload = "100 N"\n'),
      "operating.load", "not used with [shaft]"),
     ("load angle with shaft", edited('speed = "35 Hz"\n', 'speed = "35 Hz"\n'

@@ -115,3 +115,35 @@ def test_modes_command_lists_the_flexible_rotors_modes(capsys):
     out = capsys.readouterr().out
     assert "the flexible rotor on the eight coefficients of each bearing" in out
     assert len([line for line in out.splitlines() if line.rstrip().endswith("ward")]) == 8
+
+
+def test_flexible_rotor_on_squeeze_film_supports(tmp_path):
+    """The bundled rotor with each bearing in a 100 g bush on a 1 N/um, 2000 N s/m support:
+    the design's transient model carries the bushes, its modes equal the eigenvalues of the
+    python-control model of rotor, film, bush and support blocks, and the report runs on
+    it: the support more than doubles the damping of the first bending mode, and at 60 Hz
+    the linear and nonlinear models agree."""
+    text = fast_rotor(tmp_path).read_text().replace(
+        "[nonlinear_check]", '[bush]\nmass = "100 g"\n\n[support]\nstiffness = "1 N/um"\n'
+        'damping = "2000 N s/m"\n\n[nonlinear_check]')
+    path = tmp_path / "bush.toml"
+    path.write_text(text)
+    design = load_design(path)
+    model = design.transient_model(design.speed, grid=(48, 6))
+    assert set(model.bushes) == {2, 16} and model.bushes[2][0] == pytest.approx(0.1)
+    from stabkit.flexible import FlexibleSpeedSystem
+
+    s = FlexibleSpeedSystem(design).at(design.speed)
+    a = np.sort_complex(np.linalg.eigvals(np.asarray(s.model().A)))
+    b = np.sort_complex(s.modes().eigenvalues)
+    np.testing.assert_allclose(a, b, rtol=1e-7, atol=1e-6 * np.abs(b).max())
+    out = tmp_path / "out"
+    # exit 1: the point-mass rule C_e = c_e / c_ii > 2 fails against the oil film's c_ii
+    assert main(["--quiet", "report", str(path), "-o", str(out)]) == 1
+    data = json.loads((out / "report.json").read_text())
+    failed = [r["rule"] for r in data["check"]["rules"] if r["status"] == "fail"]
+    assert failed == ["support_damping_ratio"]
+    rigid = flexible_stability(fast_rotor(nonlinear=False), campbell_points=3)
+    zeta = data["threshold"]["design_modes"]["modes"][0]["damping_ratio"]
+    assert zeta > 2 * rigid.least_stable.mode.damping_ratio     # the support damps it
+    assert data["nonlinear_check"]["points"][0]["agrees"]
