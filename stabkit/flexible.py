@@ -37,6 +37,7 @@ from .film.coefficients import FilmCoefficients
 from .film.incompressible import _one_blas_thread
 from .progress import progress
 from .stability import ThresholdSpeed, threshold_speed
+from .threshold import OnsetMargin
 from .transient import TransientModel
 
 __all__ = ["FlexibleRotorSystem", "FlexibleSpeedSystem", "FlexibleStability",
@@ -117,7 +118,7 @@ class FlexibleSpeedSystem:
 
 
 @dataclass(frozen=True, eq=False)
-class FlexibleStability:
+class FlexibleStability(OnsetMargin):
     """Is the flexible rotor stable at its speed, and how far is it from the threshold?
 
     Attributes
@@ -152,13 +153,6 @@ class FlexibleStability:
         return min(self.design_modes.modes, key=lambda m: m.mode.damping_ratio)
 
     @property
-    def margin(self) -> float:
-        """(onset speed - design speed) / design speed [-]; a lower bound (hi / design - 1)
-        when no onset was found up to the top of the range."""
-        onset = self.speed_range[1] if self.threshold.stable_range else self.threshold.speed
-        return onset / self.design_speed - 1.0
-
-    @property
     def stable_at_design_speed(self) -> bool:
         """True when every mode is damped at the design speed."""
         return self.least_stable.mode.damping_ratio > 0
@@ -172,17 +166,7 @@ class FlexibleStability:
                f"to {self.speed_range[1] * rpm:,.0f} rpm",
                "critical speeds: " + (", ".join(f"{w * rpm:,.0f} rpm ({w / (2 * np.pi):.4g} "
                                                 f"Hz)" for w in crit) or "none")]
-        if th.stable_range:
-            out += [f"onset speed: none in the range (stable up to "
-                    f"{self.speed_range[1] * rpm:,.0f} rpm)",
-                    f"margin: more than {100 * self.margin:.1f} % above the design speed"]
-        else:
-            word = "above" if self.margin >= 0 else "BELOW"
-            out += [f"onset speed: {th.speed * rpm:,.0f} rpm",
-                    f"whirl frequency: {th.whirl_freq / (2 * np.pi):,.1f} Hz "
-                    f"({th.whirl_ratio:.3f} x speed)",
-                    f"critical mode: {_describe(self.critical_mode())}",
-                    f"margin: onset {abs(100 * self.margin):.1f} % {word} the design speed"]
+        out += self.onset_lines("" if th.stable_range else _describe(self.critical_mode()))
         m = self.least_stable
         out.append(f"at the design speed: least-stable mode {m.mode.whirl} whirl at "
                    f"{m.frequency:.5g} Hz, damping ratio {m.mode.damping_ratio:.4g}; "

@@ -19,7 +19,7 @@ import numpy as np
 from .campbell import CampbellDiagram, campbell_diagram
 from .errors import InputError, positive
 from .speed import SpeedDependentSystem
-from .stability import Mode, ModalAnalysis, ThresholdSpeed, modal_analysis
+from .stability import ModalAnalysis, Mode, ThresholdSpeed, modal_analysis
 
 __all__ = ["ThresholdSummary", "threshold_summary", "describe_mode"]
 
@@ -39,8 +39,35 @@ def describe_mode(mode: Mode) -> str:
     return f"{whirl} of the bush (rotor amplitude {rotor / bush:.2f} of the bush's)"
 
 
+class OnsetMargin:
+    """The margin and the onset lines of a threshold summary; the class using it has
+    ``design_speed`` [rad/s], ``speed_range`` [rad/s] and ``threshold`` (ThresholdSpeed)."""
+
+    @property
+    def margin(self) -> float:
+        """(onset speed - design speed) / design speed [-]; a lower bound
+        (hi / design - 1) when no onset was found up to the top of the range."""
+        onset = self.speed_range[1] if self.threshold.stable_range else self.threshold.speed
+        return onset / self.design_speed - 1.0
+
+    def onset_lines(self, critical_mode: str) -> list[str]:
+        """Onset speed, whirl frequency, the critical mode (described) and the margin, as
+        text lines."""
+        th, rpm = self.threshold, _RPM
+        if th.stable_range:
+            return [f"onset speed: none in the range (stable up to "
+                    f"{self.speed_range[1] * rpm:,.0f} rpm)",
+                    f"margin: more than {100 * self.margin:.1f} % above the design speed"]
+        word = "above" if self.margin >= 0 else "BELOW"
+        return [f"onset speed: {th.speed * rpm:,.0f} rpm",
+                f"whirl frequency: {th.whirl_freq / (2 * np.pi):,.1f} Hz "
+                f"({th.whirl_ratio:.3f} x speed)",
+                f"critical mode: {critical_mode}",
+                f"margin: onset {abs(100 * self.margin):.1f} % {word} the design speed"]
+
+
 @dataclass(frozen=True)
-class ThresholdSummary:
+class ThresholdSummary(OnsetMargin):
     """Is the design stable at its speed, and how far is it from the threshold?
 
     Attributes
@@ -74,29 +101,12 @@ class ThresholdSummary:
         """True when every mode is damped at the design speed."""
         return self.design_modes.stable
 
-    @property
-    def margin(self) -> float:
-        """(onset speed - design speed) / design speed [-]; a lower bound
-        (hi / design - 1) when no onset was found up to the top of the range."""
-        onset = self.speed_range[1] if self.threshold.stable_range else self.threshold.speed
-        return onset / self.design_speed - 1.0
-
     def lines(self) -> list[str]:
         """The summary as text lines."""
         th, rpm = self.threshold, _RPM
         out = [f"design speed: {self.design_speed * rpm:,.0f} rpm; searched "
                f"{self.speed_range[0] * rpm:,.0f} to {self.speed_range[1] * rpm:,.0f} rpm"]
-        if th.stable_range:
-            out.append(f"onset speed: none in the range (stable up to "
-                       f"{self.speed_range[1] * rpm:,.0f} rpm)")
-            out.append(f"margin: more than {100 * self.margin:.1f} % above the design speed")
-        else:
-            out.append(f"onset speed: {th.speed * rpm:,.0f} rpm")
-            out.append(f"whirl frequency: {th.whirl_freq / (2 * np.pi):,.1f} Hz "
-                       f"({th.whirl_ratio:.3f} x speed)")
-            out.append(f"critical mode: {describe_mode(th.mode)}")
-            word = "above" if self.margin >= 0 else "BELOW"
-            out.append(f"margin: onset {abs(100 * self.margin):.1f} % {word} the design speed")
+        out += self.onset_lines("" if th.stable_range else describe_mode(th.mode))
         ls = self.design_modes.least_stable
         out.append(f"at the design speed: least-stable mode {ls}; "
                    + ("stable" if self.stable_at_design_speed else "UNSTABLE"))
