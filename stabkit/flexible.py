@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -39,6 +40,9 @@ from .progress import progress
 from .stability import ThresholdSpeed, threshold_speed
 from .threshold import OnsetMargin
 from .transient import TransientModel
+
+if TYPE_CHECKING:
+    from .design import Design
 
 __all__ = ["FlexibleRotorSystem", "FlexibleSpeedSystem", "FlexibleStability",
            "flexible_stability"]
@@ -101,7 +105,7 @@ class FlexibleSpeedSystem:
         equilibrium is solved when first asked for).
     """
 
-    design: object
+    design: Design
     models: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -237,7 +241,7 @@ def _describe(mode: FEMode) -> str:
             f"largest at node {int(np.argmax(amp)) + 1}")
 
 
-def flexible_stability(design, speed_range=None, points: int = 8,
+def flexible_stability(design: Design, speed_range=None, points: int = 8,
                        campbell_points: int = 25, count: int = 8) -> FlexibleStability:
     """Onset speed, whirl frequency, critical mode and margin of a flexible rotor.
 

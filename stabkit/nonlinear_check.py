@@ -42,6 +42,7 @@ from __future__ import annotations
 import time as _time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -51,6 +52,9 @@ from .film.geometry import BearingGeometry
 from .film.incompressible import minimum_film_thickness
 from .spectrum import Orbit, plot_comparison
 from .transient import TransientModel, TransientResult
+
+if TYPE_CHECKING:
+    from .design import Design
 
 __all__ = ["NonlinearCheck", "SpeedCheck", "check_speed", "nonlinear_check"]
 
@@ -366,7 +370,7 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
                       getattr(bearing, "geometry", None), tol, zeta)
 
 
-def nonlinear_check(design, speeds: Sequence[float] | None = None,
+def nonlinear_check(design: Design, speeds: Sequence[float] | None = None,
                     duration: float | None = None, *, node: int | None = None,
                     revolutions: int | None = None, tolerance: float = 0.1,
                     **simulate) -> NonlinearCheck:
