@@ -352,6 +352,13 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
     if j not in range(model.rotor.n_nodes):
         raise InputError(f"node must be one of the rotor's nodes 0 to "
                          f"{model.rotor.n_nodes - 1}, got {node!r}.")
+    whole = int(np.ceil(_positive("duration", duration, "s") * model.speed / (2 * np.pi)
+                        - 1e-9))                 # simulate's whole revolutions
+    if isinstance(revolutions, bool) or not isinstance(revolutions, (int, np.integer)) \
+            or not 1 <= revolutions <= whole:
+        raise InputError(f"revolutions: {revolutions!r} asked for, but {duration:g} s is "
+                         f"{whole} revolutions at {model.speed / (2 * np.pi):.4g} Hz; "
+                         f"expected an integer from 1 to {whole}.")
     simulate.setdefault("start", "harmonic")
     results, contact = {}, {}
     for name in _MODELS:
@@ -359,11 +366,6 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
             results[name] = _run(model, duration, name == "linear", simulate)
         except JournalContact as exc:
             contact[name] = exc
-    for r in results.values():
-        if revolutions > r.revolutions:
-            raise InputError(f"revolutions: {revolutions} asked for, but {duration:g} s is "
-                             f"only {r.revolutions} revolutions at "
-                             f"{model.speed / (2 * np.pi):.4g} Hz.")
     bearing = model.bearings.get(j)
     zeta = min(m.mode.damping_ratio for m in model.modes().modes)
     return SpeedCheck(model.speed, j, revolutions, results, contact,

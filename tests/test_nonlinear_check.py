@@ -72,7 +72,8 @@ def test_unsettled_orbits_are_listed():
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    ({"revolutions": 10}, "revolutions: 10 asked for"),
+    ({"revolutions": 10}, "revolutions: 10 asked for, but 0.03 s is 2 revolutions"),
+    ({"revolutions": 0}, "expected an integer from 1 to 2"),
     ({"node": 99}, "node must be one of the rotor's nodes 0 to 6"),
     ({"tolerance": 0.0}, "tolerance"),
 ])
