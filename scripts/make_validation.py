@@ -195,12 +195,19 @@ def lobed_rotor() -> list[str]:
     return section(FIGS, _save)
 
 
-def only(heading: str, build) -> None:
+def fe_rotor() -> list[str]:
+    """The FE rotor against textbook examples and closed forms (scripts/fe_validation.py)."""
+    from fe_validation import section
+
+    return section()
+
+
+def only(heading: str, build, before: str = FOOTER) -> None:
     """Replace one section of the existing docs/validation.md (or insert it before the
-    footer)."""
+    section headed ``before``, the footer by default)."""
     lines = (DOCS / "validation.md").read_text().split("\n")
     start = next((i for i, x in enumerate(lines) if x.startswith(heading)), None)
-    foot = next((i for i, x in enumerate(lines) if x.startswith(FOOTER)), len(lines))
+    foot = next((i for i, x in enumerate(lines) if x.startswith(before)), len(lines))
     part = build()
     if start is None:
         lines[foot:foot] = part
@@ -281,19 +288,24 @@ def main() -> None:
     ]
     print(f"sections before Table 3: {time.perf_counter() - t0:.1f} s", flush=True)
     parts += table3()
+    parts += fe_rotor()
     parts += lobed_rotor()
     parts += [f"{FOOTER} {time.perf_counter() - t0:.0f} s._", ""]
     print(f"wrote {_write(chr(10).join(parts))} in {time.perf_counter() - t0:.1f} s")
 
 
 if __name__ == "__main__":
+    from fe_validation import HEADING as FE_HEADING
     from lobed import HEADING as LOBED_HEADING
 
     if sys.argv[1:] == ["--only-table3"]:
         only(TABLE3_HEADING, table3)
+    elif sys.argv[1:] == ["--only-fe"]:
+        only(FE_HEADING, fe_rotor, before=LOBED_HEADING)
     elif sys.argv[1:] == ["--only-lobed"]:
         only(LOBED_HEADING, lobed_rotor)
     elif sys.argv[1:]:
-        sys.exit("usage: python scripts/make_validation.py [--only-table3 | --only-lobed]")
+        sys.exit("usage: python scripts/make_validation.py [--only-table3 | --only-fe | "
+                 "--only-lobed]")
     else:
         main()
