@@ -180,7 +180,7 @@ class SpeedCheck:
                 f"{e.film_thickness * 1e6:.3g} um, below {e.limit * 1e6:.3g} um)"
                 for name, e in self.contact.items()) + "."
         ratio, other = self.amplitude_ratio, self.other_content
-        words = (f"at {hz:.4g} Hz the nonlinear orbit is {ratio:.3g} times the linear "
+        words = (f"at {hz:.4g} Hz the nonlinear orbit is {ratio:.3f} times the linear "
                  f"one, its content other than +-1x {100 * other:.2g} % of 1x")
         h = self.min_film_thickness.get("linear")
         if h is not None and h <= 0:
