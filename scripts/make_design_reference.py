@@ -6,14 +6,13 @@ next to this script's repository).
 
 from __future__ import annotations
 
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
+from docs_output import write_page  # noqa: E402
 from stabkit.design import (BEARING_TYPES, INTEGER_PAIR, LIST, PAIR,  # noqa: E402
                             QUANTITY_KINDS, SCALAR, SCHEMA, SECTIONS, SEVERITIES, Field,
                             Section)
@@ -221,24 +220,9 @@ def reference() -> str:
     return "\n".join(lines)
 
 
-def write_atomically(path: Path, text: str) -> None:
-    """Write ``text`` to a temporary file beside ``path``, then rename it into place."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
 def main(argv: list[str]) -> int:
     out = Path(argv[1]) if len(argv) > 1 else ROOT / "docs" / "design-file.md"
-    write_atomically(out, reference())
-    print(f"wrote {out}")
+    write_page(out, reference())
     return 0
 
 

@@ -37,6 +37,8 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from docs_output import save_figure, write_page  # noqa: E402
+
 from stabkit.bearing import DEFAULT_GRID, CoefficientTable, JournalBearing  # noqa: E402
 from stabkit.errors import ConvergenceError, InputError  # noqa: E402
 from stabkit.film.closed_form import long_bearing, short_bearing  # noqa: E402
@@ -322,7 +324,7 @@ def fig_grid(summaries: dict) -> None:
     np.atleast_1d(axes)[0].set_ylabel("error against reference [%]")
     for ax in np.atleast_1d(axes):
         ax.legend(fontsize=6, ncol=2)
-    save(fig, "grid_convergence.png")
+    save_figure(fig, FIGS / "grid_convergence.png")
 
 
 # ----------------------------------------------------------------------------- 2. R&B
@@ -1142,7 +1144,7 @@ def fig_pressure(L, D, c, oil, W) -> None:
         eq.solution.plot(ax=ax)
         ax.set_title(f"{name}, preload 0.8, 30 Hz, W = {W:.1f} N: eps = "
                      f"{eq.eccentricity_ratio:.3f}\n" + ax.get_title(), fontsize=9)
-    save(fig, "lobed_pressure_30Hz.png")
+    save_figure(fig, FIGS / "lobed_pressure_30Hz.png")
 
 
 def fig_coefficients(tables: dict) -> None:
@@ -1152,21 +1154,13 @@ def fig_coefficients(tables: dict) -> None:
         t.plot(axes=row)
         row[0].set_title(f"{lab}: stiffness", fontsize=9)
         row[1].set_title(f"{lab}: damping", fontsize=9)
-    save(fig, "lobed_coefficients.png")
+    save_figure(fig, FIGS / "lobed_coefficients.png")
 
 
 # ----------------------------------------------------------------------------- output
 
-WRITTEN: list[Path] = []
 
 
-def save(fig, name: str) -> None:
-    FIGS.mkdir(parents=True, exist_ok=True)
-    path = FIGS / name
-    fig.savefig(path, dpi=110, metadata={"Software": None})
-    plt.close(fig)
-    WRITTEN.append(path)
-    print(f"wrote {path.relative_to(ROOT)}")
 
 
 def main() -> None:
@@ -1191,9 +1185,7 @@ def main() -> None:
         doc += lines
         print(f"  section {key}: {time.perf_counter() - t:.1f} s")
     doc += notes(parts)
-    OUT.write_text("\n".join(doc) + "\n")
-    WRITTEN.append(OUT)
-    print(f"wrote {OUT.relative_to(ROOT)}")
+    write_page(OUT, "\n".join(doc) + "\n")
     print(f"total {time.perf_counter() - t0:.1f} s")
 
 

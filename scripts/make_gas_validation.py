@@ -35,6 +35,8 @@ from threadpoolctl import threadpool_limits  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from docs_output import save_figure, write_page  # noqa: E402
+
 from stabkit.bearing import DEFAULT_GRID, JournalBearing  # noqa: E402
 from stabkit.errors import ConvergenceError  # noqa: E402
 from stabkit.film.closed_form import first_order_gas_bearing  # noqa: E402
@@ -50,7 +52,6 @@ from stabkit.stability import modal_analysis, whirl_consistent_mode  # noqa: E40
 DOCS = ROOT / "docs"
 OUT = DOCS / "validation-gas.md"
 FIGS = DOCS / "figures" / "gas"
-WRITTEN: list[Path] = []
 
 # The seed's bearing (Waumans et al. 2011, Table 2, design values)
 R = 3e-3            # journal radius r [m]
@@ -131,13 +132,6 @@ def sci(x: float) -> str:
     return f"{x:.1e}"
 
 
-def save(fig, name: str) -> None:
-    FIGS.mkdir(parents=True, exist_ok=True)
-    path = FIGS / name
-    fig.savefig(path, dpi=110, metadata={"Software": None})
-    plt.close(fig)
-    WRITTEN.append(path)
-    print(f"wrote {path.relative_to(ROOT)}")
 
 
 def wave(groove_position: float = CHOSEN, clearance: float = C) -> BearingGeometry:
@@ -274,7 +268,7 @@ def first_order() -> tuple[list[str], dict]:
     ax.set_ylabel("max |Z − Z_theory| / max |Z_theory| [%]")
     ax.set_title("centred plain gas bearing against the first-order theory", fontsize=10)
     ax.legend(fontsize=7, ncol=2)
-    save(fig, "first_order_convergence.png")
+    save_figure(fig, FIGS / "first_order_convergence.png")
     return out, dict(max144=float(all_e[:, i144].max()), orders=last_p,
                      max_default=float(all_e[:, idef].max()))
 
@@ -556,7 +550,7 @@ def seed_figures() -> list[str]:
     ax.set_title(f"wave bearing (groove_position = {CHOSEN:g}), centred, 500 000 rpm, "
                  f"Λ = {sol.bearing_number:.3g}, grid {grid[0]} x {grid[1]} "
                  "(hatched: relief grooves)", fontsize=9)
-    save(fig, "wave_pressure_500krpm.png")
+    save_figure(fig, FIGS / "wave_pressure_500krpm.png")
     pmax = (sol.pressure.max() - PA) / PA
     pmin = (sol.pressure.min() - PA) / PA
     i_max = np.unravel_index(np.argmax(sol.pressure), sol.pressure.shape)[0]
@@ -593,7 +587,7 @@ def seed_figures() -> list[str]:
     ax.set_title("wave profile c + a_w cos 3θ (c = 10 µm, a_w = 5 µm), 36 deg grooves "
                  f"(shaded: chosen reading {CHOSEN:g})", fontsize=9)
     ax.legend(fontsize=7, loc="upper center", ncol=4, frameon=False)
-    save(fig, "wave_film_thickness.png")
+    save_figure(fig, FIGS / "wave_film_thickness.png")
     return ["### 4.2 Pressure field and film thickness", "",
             f"Centred journal at 500 000 rpm on reading {CHOSEN:g} (grid {grid[0]} x "
             f"{grid[1]}): the largest pressure is {pmax:.3f} p_a above ambient at "
@@ -693,7 +687,7 @@ def seed_whirl() -> tuple[list[str], dict]:
         ax.legend(fontsize=7)
     axes[0].set_title(f"wave bearing, reading {CHOSEN:g}, centred: K(ν)", fontsize=9)
     axes[1].set_title("C(ν): the damping falls at high frequency", fontsize=9)
-    save(fig, "wave_coefficients_whirl.png")
+    save_figure(fig, FIGS / "wave_coefficients_whirl.png")
     c05 = d5[20]["cii"]
     out = ["### 4.4 Coefficients against whirl frequency (500 000 rpm)", "",
            f"Reading {CHOSEN:g}, centred, default grid. The last column is the forward "
@@ -766,7 +760,7 @@ def rational_model() -> tuple[list[str], dict]:
             ax.set_title(f"{n_rpm // 1000} krpm: {lab} ({model.poles.size} Maxwell "
                          "elements)", fontsize=9)
             ax.legend(fontsize=6)
-    save(fig, "rational_model.png")
+    save_figure(fig, FIGS / "rational_model.png")
     # the 500 000 rpm fit with a given number of elements (same data, same optimiser)
     w5 = rpm(500000)
     fr5 = res[500000]["model"].frequencies
@@ -1022,9 +1016,7 @@ def main() -> None:
         parts[key] = res
         doc += lines
         print(f"  section {key}: {time.perf_counter() - t:.1f} s")
-    OUT.write_text("\n".join(doc) + "\n")
-    WRITTEN.append(OUT)
-    print(f"wrote {OUT.relative_to(ROOT)}")
+    write_page(OUT, "\n".join(doc) + "\n")
     print(f"total {time.perf_counter() - t0:.1f} s")
 
 

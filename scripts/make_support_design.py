@@ -14,9 +14,7 @@ deterministic; it prints what it writes and the wall times to stdout only.
 
 from __future__ import annotations
 
-import os
 import sys
-import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -30,6 +28,8 @@ from threadpoolctl import threadpool_limits  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+
+from docs_output import save_figure, write_page  # noqa: E402
 
 from stabkit import BearingGeometry, Gas, JournalBearing, modal_analysis  # noqa: E402
 from stabkit.cli import (bundled_example, speed_system_from_design,  # noqa: E402
@@ -45,7 +45,6 @@ from stabkit.support import SqueezeFilmDamper, SupportHardware  # noqa: E402
 DOCS = ROOT / "docs"
 OUT = DOCS / "support-design.md"
 FIGS = DOCS / "figures"
-WRITTEN: list[Path] = []
 RPM = np.pi / 30.0                      # rad/s per rpm
 
 # The seed's values, quoted (Waumans et al. 2011)
@@ -93,21 +92,8 @@ def nu(k: float) -> str:
     return f"{k * 1e-6:.4g}"
 
 
-def save(fig, name: str) -> str:
-    FIGS.mkdir(parents=True, exist_ok=True)
-    path = FIGS / name
-    fig.savefig(path, dpi=110, metadata={"Software": None})
-    plt.close(fig)
-    WRITTEN.append(path)
-    print(f"wrote {path.relative_to(ROOT)}")
-    return f"figures/{name}"
 
 
-def write_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def timed(fn, *args, **kwargs):
@@ -187,7 +173,7 @@ def nominal(design, system) -> tuple[list[str], dict]:
     ax.legend(fontsize=7, loc="lower right", framealpha=0.9)
     ax.set_title(f"spindle at {rpm(DESIGN_RPM)} rpm: design path on the iso-damping map",
                  fontsize=10)
-    fig_path = save(fig, "support_design_nominal.png")
+    fig_path = save_figure(fig, FIGS / "support_design_nominal.png")
 
     cert = res.certificates[0]
     out = ["## 1. The nominal design at 500 000 rpm", "",
@@ -322,7 +308,7 @@ def speed_range(speed_system, nominal_res) -> tuple[list[str], dict]:
     res.plot(ax=ax)
     ax.set_title(f"worst case over {len(SPEEDS_RPM)} speeds, {rpm(SPEEDS_RPM[0])} to "
                  f"{rpm(SPEEDS_RPM[-1])} rpm", fontsize=10)
-    fig_map = save(fig, "support_design_speed_map.png")
+    fig_map = save_figure(fig, FIGS / "support_design_speed_map.png")
 
     rows = []
     for n, s in zip(SPEEDS_RPM, systems):
@@ -383,7 +369,7 @@ def speed_range(speed_system, nominal_res) -> tuple[list[str], dict]:
     ax.legend(fontsize=7, loc="lower left", framealpha=0.9, ncol=2)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig_speed = save(fig, "support_design_speed.png")
+    fig_speed = save_figure(fig, FIGS / "support_design_speed.png")
 
     shared, shared_b = shared_certificate(res), shared_certificate(res_b)
     worst_i = [i for i in range(len(SPEEDS_RPM)) if res.damping[i] - res.value < 1e-6]
@@ -541,7 +527,7 @@ def tolerance(speed_system: SpeedDependentSystem) -> tuple[list[str], dict]:
     res_cs.plot(ax=ax)
     ax.set_title(f"worst case over clearances 8, 10, 12 µm x "
                  f"{len(TOL_SPEEDS_RPM)} speeds", fontsize=10)
-    fig_path = save(fig, "support_design_tolerance.png")
+    fig_path = save_figure(fig, FIGS / "support_design_tolerance.png")
     worst_cs = [labels_cs[i] for i in range(len(keys))
                 if res_cs.damping[i] - res_cs.value < 1e-6]
     hull_c = hull_check(sys_c, res_c.k_e, res_c.c_e)
@@ -676,7 +662,7 @@ def hardware(nom: dict, spd: dict, tol: dict) -> tuple[list[str], dict]:
     ax.plot(res.k_e * 1e-6, res.c_e, "o", color="k", ms=7, ls="none")
     ax.set_title("worst case over clearances and speeds: O-ring preloads x silicone oils",
                  fontsize=9)
-    fig_path = save(fig, "support_design_hardware.png")
+    fig_path = save_figure(fig, FIGS / "support_design_hardware.png")
 
     per_cst_1 = per_mu * Oil.silicone(1).viscosity
     _, fit_t, below_t, above_t = grade_of(res.c_e)
@@ -833,9 +819,7 @@ def main() -> None:
     doc += out
     print(f"  hardware: {time.perf_counter() - t:.1f} s")
     doc += timings(nom, spd, tol, time.perf_counter() - t0)
-    write_atomic(OUT, "\n".join(doc) + "\n")
-    WRITTEN.append(OUT)
-    print(f"wrote {OUT.relative_to(ROOT)}")
+    write_page(OUT, "\n".join(doc) + "\n")
     print(f"total {time.perf_counter() - t0:.1f} s")
 
 

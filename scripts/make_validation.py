@@ -11,9 +11,7 @@ stiffness and oil) is computed by scripts/table3.py.
 
 from __future__ import annotations
 
-import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -29,6 +27,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "scripts"))
 
+from docs_output import save_figure, write_page  # noqa: E402
 from helpers import hand_assembled_eigenvalues, match  # noqa: E402
 
 from stabkit import (DimensionlessGroups, RotorBearingSystem,  # noqa: E402
@@ -151,14 +150,12 @@ def figure4() -> list[str]:
     fig.suptitle("Least-stable damping ratio over (K_e, C_e): effect of M_b (top), kappa "
                  "(middle) and zeta_n (bottom); the others at (M_b, kappa, zeta_n) = "
                  "(0.1, 0.5, 0.05)", fontsize=11)
-    _save(fig, FIGS / "fig4_iso_damping.png")
-    plt.close(fig)
+    save_figure(fig, FIGS / "fig4_iso_damping.png")
     design = load_design(bundled_example("spindle"))
     chk = check_design(system_from_design(design), design.rules, design.map_K_e,
                        design.map_C_e, design.map_points)
     ax = chk.map.plot()
-    _save(ax.figure, FIGS / "spindle_map.png")
-    plt.close(ax.figure)
+    save_figure(ax.figure, FIGS / "spindle_map.png")
     return ["![Iso-damping maps](figures/fig4_iso_damping.png)", "",
             f"The bundled spindle (`stabkit map -o spindle_map.png`): least-stable damping "
             f"{chk.zeta_design:.4f} at the design point, {chk.map.optimum[2]:.4f} at the "
@@ -174,17 +171,7 @@ def table3() -> list[str]:
     """The seed's Table 3 against stabkit's predictions (scripts/table3.py)."""
     from table3 import section
 
-    return section(FIGS, _save)
-
-
-def _write(text: str) -> Path:
-    path = DOCS / "validation.md"
-    fd, tmp = tempfile.mkstemp(suffix=".md", dir=DOCS)
-    with os.fdopen(fd, "w") as fh:
-        fh.write(text)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
-    return path
+    return section(FIGS, save_figure)
 
 
 def lobed_rotor() -> list[str]:
@@ -192,7 +179,7 @@ def lobed_rotor() -> list[str]:
     (scripts/lobed.py)."""
     from lobed import section
 
-    return section(FIGS, _save)
+    return section(FIGS, save_figure)
 
 
 def fe_rotor() -> list[str]:
@@ -215,14 +202,7 @@ def only(heading: str, build, before: str = FOOTER) -> None:
         end = next((i for i in range(start + 1, len(lines))
                     if lines[i].startswith("## ") or lines[i].startswith(FOOTER)), len(lines))
         lines[start:end] = part
-    print(f"wrote {_write(chr(10).join(lines))}")
-
-
-def _save(fig, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(suffix=path.suffix, dir=path.parent)
-    os.close(fd)
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
+    write_page(DOCS / "validation.md", "\n".join(lines))
 
 
 def main() -> None:
@@ -291,7 +271,8 @@ def main() -> None:
     parts += fe_rotor()
     parts += lobed_rotor()
     parts += [f"{FOOTER} {time.perf_counter() - t0:.0f} s._", ""]
-    print(f"wrote {_write(chr(10).join(parts))} in {time.perf_counter() - t0:.1f} s")
+    write_page(DOCS / "validation.md", "\n".join(parts))
+    print(f"total {time.perf_counter() - t0:.1f} s")
 
 
 if __name__ == "__main__":

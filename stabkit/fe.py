@@ -84,7 +84,7 @@ from .errors import InputError
 from .errors import positive as _positive
 from .film.coefficients import FilmCoefficients
 from .film.incompressible import _one_blas_thread
-from .models import _MOTION, _link, _matrix2, bush_block, support_block
+from .models import _MOTION, _bush_links, _link, _matrix2, bush_block, support_block
 from .rotor import _film_block, _finite, _is_single
 from .stability import Mode, damping_ratio
 
@@ -1370,11 +1370,7 @@ def fe_rotor_bearing_model(rotor: FERotor, speed: float, films: Mapping, bush_ma
         for j, mb, ke, ce in zip(bearing, *per, strict=True):
             f, b, sup = f"film{j}", f"bush{j}", f"support{j}"
             blocks += [bush_block(mb, b), support_block(ke, ce, sup)]
-            connections += (_link(f, b, [("xb", "x"), ("yb", "y"), ("vxb", "vx"),
-                                         ("vyb", "vy")])
-                            + _link(b, f, [("Fx_film", "Fbx"), ("Fy_film", "Fby")])
-                            + _link(sup, b, _MOTION)
-                            + _link(b, sup, [("Fx_support", "Fx"), ("Fy_support", "Fy")]))
+            connections += _bush_links(f, b, sup)
     inputs = [f"F{d}_{j}" for j in loads for d in "xy"]
     outputs = [f"{s}_{j}" for j in nodes for s in "xy"]
     outlist = [f"rotor.{s}" for s in outputs]

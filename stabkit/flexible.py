@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -170,13 +171,14 @@ class FlexibleStability(OnsetMargin):
                f"to {self.speed_range[1] * rpm:,.0f} rpm",
                "critical speeds: " + (", ".join(f"{w * rpm:,.0f} rpm ({w / (2 * np.pi):.4g} "
                                                 f"Hz)" for w in crit) or "none")]
-        out += self.onset_lines("" if th.stable_range else _describe(self.critical_mode()))
+        out += self.onset_lines("" if th.stable_range else _describe(self.critical_mode))
         m = self.least_stable
         out.append(f"at the design speed: least-stable mode {m.mode.whirl} whirl at "
                    f"{m.frequency:.5g} Hz, damping ratio {m.mode.damping_ratio:.4g}; "
                    + ("stable" if self.stable_at_design_speed else "UNSTABLE"))
         return out
 
+    @cached_property
     def critical_mode(self) -> FEMode | None:
         """The least-damped mode at the onset speed; None when there is no onset."""
         if self.threshold.stable_range:
@@ -188,7 +190,7 @@ class FlexibleStability(OnsetMargin):
         """Plain-Python form for JSON, with the keys of
         :meth:`stabkit.threshold.ThresholdSummary.to_dict` (speeds in rpm, frequencies in
         Hz) and the critical speeds."""
-        th, crit = self.threshold, self.critical_mode()
+        th, crit = self.threshold, self.critical_mode
         modes = sorted(self.design_modes.modes, key=lambda m: m.mode.damping_ratio)
         return {
             "model": "flexible rotor (FE) on the eight coefficients of each bearing",

@@ -233,6 +233,15 @@ def _link(dst: str, src: str, signals: list[tuple[str, str]]) -> list[list[str]]
 
 
 _MOTION = [("x", "x"), ("y", "y"), ("vx", "vx"), ("vy", "vy")]
+
+
+def _bush_links(film: str, bush: str, support: str) -> list[list[str]]:
+    """Connections of a film (relative form) to its bush and of the bush to its support,
+    by block name."""
+    return (_link(film, bush, [("xb", "x"), ("yb", "y"), ("vxb", "vx"), ("vyb", "vy")])
+            + _link(bush, film, [("Fx_film", "Fbx"), ("Fy_film", "Fby")])
+            + _link(support, bush, _MOTION)
+            + _link(bush, support, [("Fx_support", "Fx"), ("Fy_support", "Fy")]))
 _EXT_IN = ["rotor.Fx_ext", "rotor.Fy_ext"]
 
 
@@ -294,12 +303,9 @@ def flexible_support_model(mass: float, film: FilmCoefficients | RationalImpedan
     """
     blocks = [rotor_block(mass), _film(film, relative=True), bush_block(bush_mass),
               support_block(support_stiffness, support_damping)]
-    bush_motion = [("xb", "x"), ("yb", "y"), ("vxb", "vx"), ("vyb", "vy")]
-    connections = (_link("film", "rotor", _MOTION) + _link("film", "bush", bush_motion)
+    connections = (_link("film", "rotor", _MOTION)
                    + _link("rotor", "film", [("Fx_film", "Fx"), ("Fy_film", "Fy")])
-                   + _link("bush", "film", [("Fx_film", "Fbx"), ("Fy_film", "Fby")])
-                   + _link("support", "bush", _MOTION)
-                   + _link("bush", "support", [("Fx_support", "Fx"), ("Fy_support", "Fy")]))
+                   + _bush_links("film", "bush", "support"))
     return ct.interconnect(blocks, connections=connections, inplist=_EXT_IN,
                            inputs=["Fx_ext", "Fy_ext"],
                            outlist=["rotor.x", "rotor.y", "bush.x", "bush.y"],

@@ -42,6 +42,7 @@ from __future__ import annotations
 import time as _time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -101,7 +102,7 @@ class SpeedCheck:
     tolerance: float
     linear_damping_ratio: float = np.inf
 
-    @property
+    @cached_property
     def orbits(self) -> dict[str, Orbit]:
         """The orbit of each run that reached the end, by model."""
         return {name: r.orbit(self.node, self.revolutions)
@@ -115,7 +116,7 @@ class SpeedCheck:
             return None
         return o["nonlinear"].amplitude / o["linear"].amplitude
 
-    @property
+    @cached_property
     def other_content(self) -> float | None:
         """Largest full-spectrum component of the nonlinear orbit other than +-1x, over its
         +1x component [-]; None if the nonlinear run stopped."""
@@ -139,7 +140,7 @@ class SpeedCheck:
         return float(np.hypot(*(o["nonlinear"].center - o["linear"].center))
                      / self.geometry.clearance)
 
-    @property
+    @cached_property
     def min_film_thickness(self) -> dict[str, float]:
         """Smallest film thickness along each orbit of the journal in its bore (in its
         bush, if it floats) [m], at a bearing node (empty elsewhere); negative where the

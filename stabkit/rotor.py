@@ -54,6 +54,7 @@ from .film.coefficients import FilmCoefficients
 from .film.impedance import RationalImpedance
 from .models import (
     _MOTION,
+    _bush_links,
     _link,
     bush_block,
     film_block,
@@ -336,11 +337,7 @@ def two_bearing_model(rotor: RigidRotor, speed: float, films, bush_mass=None,
         if bush is not None:
             b, sup = f"bush{j}", f"support{j}"
             blocks += [bush_block(bush[0], b), support_block(bush[1], bush[2], sup)]
-            connections += (_link(f, b, [("xb", "x"), ("yb", "y"), ("vxb", "vx"),
-                                         ("vyb", "vy")])
-                            + _link(b, f, [("Fx_film", "Fbx"), ("Fy_film", "Fby")])
-                            + _link(sup, b, _MOTION)
-                            + _link(b, sup, [("Fx_support", "Fx"), ("Fy_support", "Fy")]))
+            connections += _bush_links(f, b, sup)
     outlist = [f"rotor.{s}{j}" for j in _BEARINGS for s in "xy"]
     outputs = [f"{s}{j}" for j in _BEARINGS for s in "xy"]
     if relative:

@@ -864,6 +864,7 @@ class TransientModel:
         """
         return self._response(frequency)[:self.rotor.n_dof].reshape(-1, 4)
 
+    @cached_property
     def _linear_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(M, D + B C_f B^T, K + B K_f B^T): the structure on the films' eight
         coefficients at the equilibrium."""
@@ -876,7 +877,7 @@ class TransientModel:
     def _response(self, frequency: float | None = None) -> np.ndarray:
         """The unbalance response of every coordinate, bushes included (complex)."""
         w = self.speed if frequency is None else frequency
-        M, D, K = self._linear_matrices()
+        M, D, K = self._linear_matrices
         F = np.pad(self.unbalance_force, (0, self.n_coordinates - self.rotor.n_dof))
         return np.linalg.solve(K + 1j * w * D - w**2 * M, F)
 
@@ -884,7 +885,7 @@ class TransientModel:
         """Modes of the linear model: the rotor (and its bushes on their supports) on the
         films' eight coefficients at the equilibrium (:func:`stabkit.fe.structure_modes`;
         without bushes the same as :meth:`FERotor.modes` on :meth:`linear_bearings`)."""
-        return structure_modes(self.rotor, self.speed, *self._linear_matrices(),
+        return structure_modes(self.rotor, self.speed, *self._linear_matrices,
                                bearing_nodes=self.bearing_nodes)
 
     def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:

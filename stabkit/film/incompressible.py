@@ -997,8 +997,8 @@ def _contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
     n = np.hypot(*e)
     if n == 0:
         return 1.0
-    th, base = _bore_profile(geometry)
-    proj = (e[0] * np.cos(th) + e[1] * np.sin(th)) / n
+    cos, sin, base = _bore_profile(geometry)
+    proj = (e[0] * cos + e[1] * sin) / n
     with np.errstate(divide="ignore"):
         r = np.where(proj > 0, base / np.where(proj > 0, proj, 1.0), np.inf)
     return float(r.min())
@@ -1021,19 +1021,20 @@ def minimum_film_thickness(geometry: BearingGeometry, e_x, e_y):
     float or ndarray
         h_min/c [-], of the shape of e_x.
     """
-    th, base = _bore_profile(geometry)
+    cos, sin, base = _bore_profile(geometry)
     ex, ey = np.asarray(e_x, dtype=float), np.asarray(e_y, dtype=float)
-    h = (base - ex[..., None] * np.cos(th) - ey[..., None] * np.sin(th)).min(axis=-1)
+    h = (base - ex[..., None] * cos - ey[..., None] * sin).min(axis=-1)
     return float(h) if h.ndim == 0 else h
 
 
 @functools.lru_cache(maxsize=64)
-def _bore_profile(geometry: BearingGeometry) -> tuple[np.ndarray, np.ndarray]:
-    """Angles on the lobes and the film thickness of the centred journal there."""
+def _bore_profile(geometry: BearingGeometry) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """cos and sin of the angles on the lobes, and the film thickness of the centred
+    journal there (computed once per bore)."""
     th = _CONTACT_ANGLES
     lobes = geometry.lobe_index(th)
     th, lobes = th[lobes >= 0], lobes[lobes >= 0]
-    return th, geometry.film_thickness(th, lobes, 0.0, 0.0)
+    return np.cos(th), np.sin(th), geometry.film_thickness(th, lobes, 0.0, 0.0)
 
 
 _CONTACT_ANGLES = np.linspace(0.0, 2 * np.pi, 1441)
