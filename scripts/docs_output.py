@@ -5,11 +5,10 @@ into it, so that an interrupted run leaves the previous version.
 
 from __future__ import annotations
 
-import contextlib
-import os
-import tempfile
-from collections.abc import Iterator
 from pathlib import Path
+
+from stabkit import files
+from stabkit.files import write_text
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
@@ -21,27 +20,11 @@ def _shown(path: Path) -> str:
     return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
 
 
-@contextlib.contextmanager
-def _replacing(path: Path) -> Iterator[str]:
-    """A temporary file beside ``path`` to write; renamed onto it (mode 644) when the block
-    ends without error, removed otherwise."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
-    os.close(fd)
-    try:
-        yield tmp
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    print(f"wrote {_shown(path)}")
-
-
 def write_page(path: Path, text: str) -> Path:
     """Write ``text`` to ``path`` atomically and say so; returns the path."""
-    with _replacing(path) as tmp, open(tmp, "w", encoding="utf-8") as fh:
-        fh.write(text)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_text(path, text)
+    print(f"wrote {_shown(path)}")
     return path
 
 
@@ -51,9 +34,10 @@ def save_figure(fig, path: Path) -> str:
     page in docs/."""
     import matplotlib.pyplot as plt
 
+    path.parent.mkdir(parents=True, exist_ok=True)
     try:
-        with _replacing(path) as tmp:
-            fig.savefig(tmp, dpi=110, metadata={"Software": None})
+        files.save_figure(fig, path, dpi=110, metadata={"Software": None})
     finally:
         plt.close(fig)
+    print(f"wrote {_shown(path)}")
     return path.resolve().relative_to(DOCS).as_posix()

@@ -22,15 +22,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
-import tempfile
 from dataclasses import replace
 from importlib import resources
 from pathlib import Path
 
 from .design import Design, load_design
 from .errors import InputError
+from .files import save_figure
 from .models import RotorBearingSystem
 from .progress import progress, show_progress
 from .rules import DesignCheck, check_design, rule_box
@@ -143,17 +142,7 @@ def _write_atomic(fig, path: Path, check_only: bool = False) -> None:
         raise InputError(f"output file {path}: folder {path.parent} does not exist.")
     if check_only:
         return
-    fd, tmp = tempfile.mkstemp(suffix=path.suffix, dir=path.parent)
-    os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    try:
-        fig.savefig(tmp, dpi=130, bbox_inches="tight")
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    save_figure(fig, path, dpi=130, bbox_inches="tight")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -83,9 +83,9 @@ from .campbell import CampbellDiagram
 from .errors import InputError
 from .errors import positive as _positive
 from .film.coefficients import FilmCoefficients
-from .film.incompressible import _one_blas_thread
 from .models import _MOTION, _bush_links, _link, _matrix2, bush_block, support_block
 from .rotor import _film_block, _finite, _is_single
+from .threads import one_blas_thread
 from .stability import Mode, damping_ratio
 
 __all__ = ["STEEL", "Disk", "FECampbell", "FEMatrices", "FEMode", "FEModes", "FERotor",
@@ -919,7 +919,7 @@ def structure_modes(rotor: FERotor, speed: float, M, D, K, free=None,
     n = M.shape[0]
     free = np.arange(n) if free is None else np.asarray(free)
     sub = np.ix_(free, free)
-    with _one_blas_thread():             # small dense problems: one thread is fastest
+    with one_blas_thread():             # small dense problems: one thread is fastest
         w, V = np.linalg.eig(_state_matrix(M[sub], D[sub], K[sub]))
     scale = max(np.abs(w).max(), 1.0)
     keep = np.flatnonzero(w.imag >= -1e-12 * scale)

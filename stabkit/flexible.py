@@ -36,9 +36,9 @@ from .errors import InputError
 from .errors import positive as _positive
 from .fe import FECampbell, FEMode, FEModes, FERotor, fe_rotor_bearing_model
 from .film.coefficients import FilmCoefficients
-from .film.incompressible import _one_blas_thread
 from .progress import progress
 from .stability import ThresholdSpeed, threshold_speed
+from .threads import one_blas_thread
 from .threshold import OnsetMargin
 from .transient import TransientModel
 
@@ -274,7 +274,7 @@ def flexible_stability(design: Design, speed_range=None, points: int = 8,
     lo, hi = (float(v) for v in speed_range)
     if int(campbell_points) != campbell_points or campbell_points < 2:
         raise InputError(f"campbell_points must be an integer >= 2, got {campbell_points}.")
-    with _one_blas_thread():            # small dense eigenproblems: one thread is fastest
+    with one_blas_thread():            # small dense eigenproblems: one thread is fastest
         onset = threshold_speed(system.at, (lo, hi), points=points)
         extra = [w] + ([] if onset.stable_range else [onset.speed])
         speeds = np.unique(np.concatenate([np.linspace(lo, hi, int(campbell_points)),

@@ -20,9 +20,7 @@ import base64
 import html
 import io
 import json
-import os
 import platform
-import tempfile
 import time
 from dataclasses import dataclass, field
 from importlib import metadata
@@ -32,6 +30,7 @@ import numpy as np
 
 from .design import Design
 from .errors import InputError
+from .files import replacing
 from .rules import DesignCheck, rule_box
 
 __all__ = ["Report", "build_report", "write_report"]
@@ -614,21 +613,9 @@ def write_report(report: Report, folder) -> tuple[Path, Path]:
     folder = Path(folder)
     if not folder.is_dir():
         raise InputError(f"output folder {folder} does not exist.")
-    texts = {"report.html": report.html(), "report.json": report.to_json()}
-    umask = os.umask(0)
-    os.umask(umask)
-    temps = {}
-    try:
-        for name, text in texts.items():
-            fd, tmp = tempfile.mkstemp(prefix=f".{name}.", dir=folder)
-            temps[name] = tmp
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+    texts = {folder / "report.html": report.html(), folder / "report.json": report.to_json()}
+    with replacing(*texts) as temps:
+        for tmp, text in zip(temps, texts.values()):
+            with open(tmp, "w", encoding="utf-8") as fh:
                 fh.write(text)
-            os.chmod(tmp, 0o666 & ~umask)
-        for name, tmp in temps.items():
-            os.replace(tmp, folder / name)
-    finally:
-        for tmp in temps.values():
-            if os.path.exists(tmp):
-                os.remove(tmp)
     return folder / "report.html", folder / "report.json"

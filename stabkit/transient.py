@@ -133,7 +133,6 @@ from .film.geometry import BearingGeometry
 from .film.incompressible import (
     ReynoldsProblem,
     _contact_radius,
-    _one_blas_thread,
     coefficients_at,
     equilibrium,
     minimum_film_thickness,
@@ -141,6 +140,7 @@ from .film.incompressible import (
 from .models import _matrix2, _support_stiffness
 from .progress import progress
 from .spectrum import FullSpectrum, Orbit
+from .threads import one_blas_thread
 
 __all__ = ["CONTACT_LIMIT", "TRANSIENT_GRID", "FilmSupport", "LinearSupport", "NewmarkHistory",
            "StaticEquilibrium", "TransientModel", "TransientResult", "Unbalance",
@@ -504,7 +504,7 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
                          f"columns per support), got shape {B.shape}.")
     Bt = B.T
     t0 = _time.perf_counter()
-    with _one_blas_thread():
+    with one_blas_thread():
         step = _Step(M, D, K, dt, B)
         _check_all(supports, Bt @ q, 0.0)
         f = _forces(supports, Bt @ q, Bt @ v) if supports else np.zeros(0)
@@ -842,7 +842,7 @@ class TransientModel:
 
     @cached_property
     def _equilibrium(self) -> StaticEquilibrium:
-        with _one_blas_thread():
+        with one_blas_thread():
             return _static_equilibrium(self)
 
     def linear_bearings(self) -> list[LinearBearing]:

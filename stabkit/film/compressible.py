@@ -49,7 +49,8 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..errors import ConvergenceError, InputError
 from .geometry import BearingGeometry
-from .incompressible import FilmForce, _one_blas_thread
+from ..threads import one_blas_thread
+from .incompressible import FilmForce
 from .mesh import Mesh, build_mesh
 
 __all__ = ["GasFilmProblem", "GasFilmSolution", "transient_forces"]
@@ -229,7 +230,7 @@ class GasFilmProblem:
         ConvergenceError
             With the residual and iterations when Newton fails even with continuation.
         """
-        with _one_blas_thread():
+        with one_blas_thread():
             return self._solve(e_x, e_y, start)
 
     def _solve(self, e_x, e_y, start) -> GasFilmSolution:
@@ -478,7 +479,7 @@ class _GasState:
 
     def static_stiffness(self) -> np.ndarray:
         """K(0) [N/m], the derivative of the steady force (real arithmetic)."""
-        with _one_blas_thread():
+        with one_blas_thread():
             RH = self._dR_dH()
             P1 = self.linear_solve(self.J, -RH)
         return -np.column_stack([self._force(P1[:, k]) for k in range(2)]) \
@@ -496,7 +497,7 @@ class _GasState:
 
     def impedance(self, whirl_ratios) -> np.ndarray:
         """Z(nu) = K + i nu C (2x2 complex, N/m) at whirl ratios nu / omega."""
-        with _one_blas_thread():
+        with one_blas_thread():
             return self._impedance(whirl_ratios)
 
     def _impedance(self, whirl_ratios) -> np.ndarray:

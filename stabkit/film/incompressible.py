@@ -37,16 +37,15 @@ References
 
 from __future__ import annotations
 
-import contextlib
 import functools
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
-from threadpoolctl import ThreadpoolController
 
 from ..errors import ConvergenceError, InputError
+from ..threads import one_blas_thread
 from .geometry import BearingGeometry
 from .mesh import Mesh, build_mesh
 
@@ -390,32 +389,6 @@ class ReynoldsProblem:
         return state.solution(time.perf_counter() - t0, its, res)
 
 
-_THREADS: ThreadpoolController | None = None
-_DEPTH = [0]
-
-
-@contextlib.contextmanager
-def _one_blas_thread():
-    """Context in which BLAS runs on one thread (entered once however deeply nested; the
-    controller is made once)."""
-    global _THREADS
-    if _DEPTH[0]:
-        _DEPTH[0] += 1
-        try:
-            yield
-        finally:
-            _DEPTH[0] -= 1
-        return
-    if _THREADS is None:
-        _THREADS = ThreadpoolController()
-    with _THREADS.limit(limits=1, user_api="blas"):
-        _DEPTH[0] += 1
-        try:
-            yield
-        finally:
-            _DEPTH[0] -= 1
-
-
 class _Banded:
     """Symmetric positive-definite Reynolds matrix in banded (upper) storage.
 
@@ -452,7 +425,7 @@ class _Banded:
                 A[self.u - d, d:][cav[:-d]] = 0.0
                 A[self.u - d, d:][cav[d:]] = 0.0
             A[self.u, cav] = 1.0
-        with _one_blas_thread():
+        with one_blas_thread():
             cho = sla.cholesky_banded(A, check_finite=False)
         return _Solver(cav, cho=cho)
 
@@ -521,7 +494,7 @@ class _Cyclic(_Banded):
                 np.concatenate([np.zeros(self.u, bool), c]), c.size)[:self.u]
             A[:self.u][rows | c[None, :]] = 0.0
             A[self.u, c] = 1.0
-        with _one_blas_thread():
+        with one_blas_thread():
             cho = sla.cholesky_banded(A, check_finite=False)
         return _Solver(cav, cho=cho, order=self.order)
 
@@ -543,10 +516,10 @@ class _Solver:
         rhs = b.copy()
         rhs[self.cav] = 0.0
         if self.order is None:
-            with _one_blas_thread():
+            with one_blas_thread():
                 return sla.cho_solve_banded((self.cho, False), rhs, check_finite=False)
         x = np.empty_like(rhs)
-        with _one_blas_thread():
+        with one_blas_thread():
             x[self.order] = sla.cho_solve_banded((self.cho, False), rhs[self.order],
                                                  check_finite=False)
         return x
@@ -871,7 +844,7 @@ def equilibrium(problem: ReynoldsProblem, load, start=None, tol: float = 1e-10,
     The step solves (K c) de = F + W with K from the linear perturbation of the current
     film, and is halved until |F + W| decreases and the journal stays clear of the bore.
     """
-    with _one_blas_thread():
+    with one_blas_thread():
         return _equilibrium(problem, load, start, tol, max_iterations)
 
 
