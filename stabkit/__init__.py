@@ -19,10 +19,10 @@ from .support import Elastomer, SqueezeFilmDamper, SupportHardware
 from .speed import SpeedDependentSystem
 from .campbell import CampbellDiagram, RootLocus, campbell_diagram, support_root_locus
 from .threshold import ThresholdSummary, threshold_summary
-from .fe import (Disk, FERotor, LinearBearing, Material, Shaft, fe_rotor_bearing_model,
+from .fe import (Disk, FERotor, LinearBearing, Material, Shaft, Unbalance, fe_rotor_bearing_model,
                  fe_rotor_model)
 from .spectrum import FullSpectrum, Orbit, full_spectrum, plot_comparison
-from .transient import TransientModel, TransientResult, Unbalance
+from .transient import TransientModel, TransientResult
 from .optimize import Certificate, SupportDesign, design_support, design_support_si
 from .rotor import RigidRotor, RigidRotorSystem, rigid_rotor_modes, two_bearing_model
 from .stability import (ModalAnalysis, Mode, RigidRotorThreshold, RigidSupportCriterion,

@@ -47,7 +47,8 @@ from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .film.incompressible import Equilibrium
 from .fluids import ISO_VG_GRADES, Gas, Oil
-from .transient import TRANSIENT_GRID, TransientModel, Unbalance
+from .fe import Unbalance
+from .transient import TRANSIENT_GRID, TransientModel
 from .units import KINDS, Kind, format_quantity, parse_quantity, quote
 
 __all__ = ["Design", "Field", "NonlinearCheckSettings", "Section", "SECTIONS", "SCHEMA",

@@ -89,7 +89,7 @@ from .threads import one_blas_thread
 from .stability import Mode, damping_ratio
 
 __all__ = ["STEEL", "Disk", "FECampbell", "FEMatrices", "FEMode", "FEModes", "FERotor",
-           "LinearBearing", "Material", "Shaft", "beam_element", "cowper_shear_coefficient",
+           "LinearBearing", "Material", "Shaft", "Unbalance", "beam_element", "cowper_shear_coefficient",
            "fe_rotor_bearing_model", "fe_rotor_model", "structure_modes"]
 
 _COORDS = ("x", "y", "theta_x", "theta_y")
@@ -1382,3 +1382,28 @@ def fe_rotor_bearing_model(rotor: FERotor, speed: float, films: Mapping, bush_ma
                            inplist=[f"rotor.{u}" for u in inputs], inputs=inputs,
                            outlist=outlist, outputs=outputs, ignore_outputs=unused,
                            name="fe_rotor_bearing")
+
+
+@dataclass(frozen=True)
+class Unbalance:
+    """An unbalance m e at a node, turning with the shaft.
+
+    Parameters
+    ----------
+    node : int
+        Node.
+    magnitude : float
+        m e [kg m] (e.g. 3 g at 37 mm: 1.11e-4 kg m).
+    phase : float
+        Angle from x at t = 0 [rad].
+    """
+
+    node: int
+    magnitude: float
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "magnitude", _positive("unbalance", self.magnitude,
+                                                        "kg m"))
+        if not np.isfinite(self.phase):
+            raise InputError(f"unbalance phase must be finite [rad], got {self.phase!r}.")

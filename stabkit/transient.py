@@ -127,7 +127,7 @@ import scipy.linalg as sla
 from .bearing import JournalBearing
 from .errors import ConvergenceError, InputError, JournalContact
 from .errors import positive as _positive
-from .fe import FEModes, FERotor, LinearBearing, _node, _per_node, structure_modes
+from .fe import FEModes, FERotor, LinearBearing, Unbalance, _node, _per_node, structure_modes
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .film.incompressible import (
@@ -143,7 +143,7 @@ from .spectrum import FullSpectrum, Orbit
 from .threads import one_blas_thread
 
 __all__ = ["CONTACT_LIMIT", "TRANSIENT_GRID", "FilmSupport", "LinearSupport", "NewmarkHistory",
-           "StaticEquilibrium", "TransientModel", "TransientResult", "Unbalance",
+           "StaticEquilibrium", "TransientModel", "TransientResult",
            "frequency_error", "newmark"]
 
 #: Film grid of the transient runs (cells around the circumference, over half the length):
@@ -546,31 +546,6 @@ def _connectivity(supports, n: int) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- model
-
-@dataclass(frozen=True)
-class Unbalance:
-    """An unbalance m e at a node, turning with the shaft.
-
-    Parameters
-    ----------
-    node : int
-        Node.
-    magnitude : float
-        m e [kg m] (e.g. 3 g at 37 mm: 1.11e-4 kg m).
-    phase : float
-        Angle from x at t = 0 [rad].
-    """
-
-    node: int
-    magnitude: float
-    phase: float = 0.0
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "magnitude", _positive("unbalance", self.magnitude,
-                                                        "kg m"))
-        if not np.isfinite(self.phase):
-            raise InputError(f"unbalance phase must be finite [rad], got {self.phase!r}.")
-
 
 @dataclass(frozen=True, eq=False)
 class StaticEquilibrium:

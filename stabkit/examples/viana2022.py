@@ -39,7 +39,8 @@ from ..errors import InputError
 from ..fe import Disk, FERotor, Material, Shaft
 from ..film.geometry import BearingGeometry
 from ..fluids import Oil
-from ..transient import TRANSIENT_GRID, TransientModel, Unbalance
+from ..fe import Unbalance
+from ..transient import TRANSIENT_GRID, TransientModel
 
 __all__ = ["BEARING_NODES", "DISK_NODE", "NODES", "OIL", "STEEL_1020", "UNBALANCE",
            "bearing", "journal_sleeve", "model", "rotor", "static_force"]
