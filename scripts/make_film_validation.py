@@ -41,7 +41,8 @@ from docs_output import save_figure, write_page  # noqa: E402
 
 from stabkit.bearing import DEFAULT_GRID, CoefficientTable, JournalBearing  # noqa: E402
 from stabkit.errors import ConvergenceError, InputError  # noqa: E402
-from stabkit.film.closed_form import long_bearing, short_bearing  # noqa: E402
+from stabkit.film.long_bearing import long_bearing  # noqa: E402
+from stabkit.film.short_bearing import short_bearing  # noqa: E402
 from stabkit.film.coefficients import FilmCoefficients  # noqa: E402
 from stabkit.film.geometry import BearingGeometry  # noqa: E402
 from stabkit.fluids import Oil  # noqa: E402
@@ -660,7 +661,7 @@ def short_limit() -> tuple[list[str], dict]:
     out = ["## 4. Closed-form limits", "",
            "### Short bearing (Ocvirk, pi film), L/D = 1/16", "",
            "Plain bore without a feed line (`BearingGeometry.plain`), journal at (eps, 0), "
-           "Swift-Stieber film, against `closed_form.short_bearing(eps, 1/16)` (the pi film, "
+           "Swift-Stieber film, against `short_bearing(eps, 1/16)` (the pi film, "
            "which is the Swift-Stieber film of the short bearing). The closed form neglects "
            "the circumferential pressure flow, a relative error of order (L/D)^2 (0.4 % at "
            "L/D = 1/16, times a factor that grows with eps), so agreement to about 1 % is "
@@ -740,7 +741,7 @@ def short_limit() -> tuple[list[str], dict]:
 def long_limit() -> tuple[list[str], dict]:
     out = ["### Long bearing (Swift-Stieber film), plain bore fed at its maximum film", "",
            "`BearingGeometry.plain(..., feed_at_max_film=True)` at L/D = 4, 8, 16 against "
-           "`closed_form.long_bearing(eps, \"reynolds\")` (infinitely long, film starting at "
+           "`long_bearing(eps, \"reynolds\")` (infinitely long, film starting at "
            "the maximum film thickness, which moves with the journal). The finite bearing "
            "loses load near its ends over a length of the order of D, so the difference "
            "should fall roughly like D/L (ratio 2 per doubling). Grids: the default "

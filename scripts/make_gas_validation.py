@@ -9,7 +9,7 @@ the wall times to stdout only.
 
 Contents of the document
 ------------------------
-1. The centred plain bearing against the first-order theory (closed_form), grid ladder.
+1. The centred plain bearing against the first-order theory (film.gas_first_order), grid ladder.
 2. Lambda -> 0: the gas film against the incompressible full film.
 3. Static stiffness by perturbation against central differences of the nonlinear force.
 4. The seed's wave bearing: the reading of the groove position, figures, grid convergence,
@@ -39,7 +39,7 @@ from docs_output import save_figure, write_page  # noqa: E402
 
 from stabkit.bearing import DEFAULT_GRID, JournalBearing  # noqa: E402
 from stabkit.errors import ConvergenceError  # noqa: E402
-from stabkit.film.closed_form import first_order_gas_bearing  # noqa: E402
+from stabkit.film.gas_first_order import first_order_gas_bearing  # noqa: E402
 from stabkit.film.coefficients import FilmCoefficients  # noqa: E402
 from stabkit.film.compressible import GasFilmProblem, _GasState  # noqa: E402
 from stabkit.film.geometry import BearingGeometry, Lobe  # noqa: E402

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import InputError
-from .film.closed_form import laminar_check
+from .film.flow_regime import laminar_check
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .film.compressible import GasFilmProblem

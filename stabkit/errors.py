@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["InputError", "ConvergenceError", "JournalContact", "positive"]
+__all__ = ["InputError", "ConvergenceError", "JournalContact", "positive", "non_negative"]
 
 
 class InputError(ValueError):
@@ -92,4 +92,27 @@ def positive(name: str, value: Any, unit: str = "") -> float:
         raise InputError(message) from None
     if not (v > 0 and v < float("inf")):
         raise InputError(message)
+    return v
+
+
+def non_negative(name: str, value: Any, unit: str = "") -> float:
+    """``value`` as a float, or an InputError if it is not a finite non-negative number.
+
+    Parameters
+    ----------
+    name : str
+        What the value is, for the message.
+    value : Any
+        The value given.
+    unit : str
+        Its unit, for the message (e.g. "rad/s").
+    """
+    where = f" [{unit}]" if unit else ""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a finite non-negative number{where}, "
+                         f"got {value!r}.") from None
+    if not (v >= 0 and v < float("inf")):
+        raise InputError(f"{name} must be a finite non-negative number{where}, got {v!r}.")
     return v

@@ -1,4 +1,5 @@
-"""Closed-form film solutions (stabkit.film.closed_form) against independent references.
+"""Closed-form film solutions (stabkit.film: short_bearing, long_bearing, petroff,
+flow_regime) against independent references.
 
 Two independent checks of the short-bearing coefficients: (a) Lund's closed forms as widely
 reproduced (Childs 1993; San Andres, Notes 7; ROSS, ross/fluid_flow/fluid_flow_coefficients.py
@@ -16,18 +17,18 @@ import pytest
 from scipy.optimize import brentq
 
 from stabkit.errors import InputError
-from stabkit.film.closed_form import (
+from stabkit.film.flow_regime import (
     TAYLOR_CRITICAL,
     TURBULENT_REYNOLDS,
     FlowRegimeWarning,
     laminar_check,
-    long_bearing,
-    petroff_friction,
     reynolds_number,
-    short_bearing,
     taylor_number,
     turbulence_factors,
 )
+from stabkit.film.long_bearing import long_bearing
+from stabkit.film.petroff import petroff_friction
+from stabkit.film.short_bearing import short_bearing
 from stabkit.stability import rigid_rotor_threshold
 
 PI = np.pi

@@ -165,10 +165,10 @@ def test_journal_bearing_gas_coefficients_and_equilibrium():
 @pytest.mark.parametrize("bearing_number", [0.1, 1.0, 5.0, 20.0])
 def test_centred_plain_bearing_matches_first_order_theory(L_over_D, bearing_number):
     """Small-eccentricity (first-order) analytic solution of the plain gas bearing
-    (closed_form.first_order_gas_bearing, derived in docs/gas-first-order.md): the
+    (gas_first_order.first_order_gas_bearing, derived in docs/gas-first-order.md): the
     solver's impedance at the centre is within 0.5 % (of the largest coefficient) for
     whirl ratios 0, 0.5 and 1, and the error falls as the square of the grid spacing."""
-    from stabkit.film.closed_form import first_order_gas_bearing
+    from stabkit.film.gas_first_order import first_order_gas_bearing
 
     pa, mu = 101325.0, 1.8e-5
     w = bearing_number * pa * C ** 2 / (6 * mu * R ** 2)

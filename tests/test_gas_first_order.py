@@ -1,6 +1,6 @@
 """First-order (centred, eps -> 0) gas journal bearing against independent solutions.
 
-The closed form (stabkit.film.closed_form.first_order_gas_bearing) reduces the linearised
+The closed form (stabkit.film.gas_first_order.first_order_gas_bearing) reduces the linearised
 compressible Reynolds equation to one ODE in zeta per circumferential harmonic and solves
 it with cosh. The checks here do not use that reduction:
 
@@ -16,7 +16,7 @@ it with cosh. The checks here do not use that reduction:
     and the force integrated from that pressure by quadrature;
 (d) the incompressible limit Lambda -> 0 against the full-film short bearing, derived here
     by quadrature from p = -(3 mu / h^3)(L^2/4 - z^2)(omega dh/dtheta + 2 dh/dt), and
-    against the full Sommerfeld long bearing of stabkit.film.closed_form.long_bearing
+    against the full Sommerfeld long bearing of stabkit.film.long_bearing.long_bearing
     (itself checked against Lund's published closed forms in test_closed_form.py);
 (e) limits, identities (half-frequency whirl, forward = backward shifted by one), the s -> 0
     continuity, isotropy, vectorisation, dimensional form and input errors; the gases.
@@ -33,11 +33,8 @@ from scipy.optimize import brentq
 from scipy.sparse.linalg import splu
 
 from stabkit.errors import InputError
-from stabkit.film.closed_form import (
-    GasBearingFirstOrder,
-    first_order_gas_bearing,
-    long_bearing,
-)
+from stabkit.film.gas_first_order import GasBearingFirstOrder, first_order_gas_bearing
+from stabkit.film.long_bearing import long_bearing
 from stabkit.film.coefficients import FilmCoefficients
 from stabkit.fluids import Gas
 

@@ -8,7 +8,7 @@ import pytest
 
 from stabkit import BearingGeometry, ConvergenceError, InputError, JournalBearing, Oil
 from stabkit.film import FilmCoefficients
-from stabkit.film.closed_form import short_bearing
+from stabkit.film.short_bearing import short_bearing
 from stabkit.film.geometry import Groove, Lobe
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -81,7 +81,7 @@ def test_lund_thomsen_two_axial_groove(row):
 # --------------------------------------------------------------------------- closed forms
 @pytest.mark.parametrize("eps", [0.1, 0.3, 0.5, 0.8])
 def test_short_bearing_limit(eps):
-    """L/D = 1/16 approaches Ocvirk's short bearing (closed_form.short_bearing): load and
+    """L/D = 1/16 approaches Ocvirk's short bearing (film.short_bearing): load and
     the eight coefficients within 2 %."""
     LD = 1 / 16
     bearing = JournalBearing(BearingGeometry.plain(LD * D, D, C), Oil(MU))
@@ -174,7 +174,7 @@ def test_turbulence_option_raises_load_and_keeps_perturbation_exact():
     the discrete force (checked against finite differences)."""
     import warnings
 
-    from stabkit.film.closed_form import FlowRegimeWarning
+    from stabkit.film.flow_regime import FlowRegimeWarning
 
     g = BearingGeometry.axial_groove(0.2, 0.4, 0.3e-3)
     oil = Oil(0.01, 870.0)
@@ -194,12 +194,12 @@ def test_turbulence_option_raises_load_and_keeps_perturbation_exact():
 @pytest.mark.parametrize("eps", [0.2, 0.6])
 def test_long_bearing_limit(eps):
     """As L/D grows the plain bearing fed at its largest film approaches the infinitely
-    long Swift-Stieber bearing (closed_form.long_bearing, "reynolds"). End effects fall as
+    long Swift-Stieber bearing (film.long_bearing, "reynolds"). End effects fall as
     D/L, so the values at L/D = 16 and 32 are extrapolated to D/L = 0 (Richardson); S within
     2 %, attitude within 0.5 deg, the eight coefficients within 2 % of the largest. The
     closed form's film starts at the moving line of largest film, so its coefficients are
     compared with finite differences, which move the feed line with the journal."""
-    from stabkit.film.closed_form import long_bearing
+    from stabkit.film.long_bearing import long_bearing
 
     ref = long_bearing(eps, "reynolds")
     values = []

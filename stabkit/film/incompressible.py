@@ -46,6 +46,7 @@ import scipy.linalg as sla
 
 from ..errors import ConvergenceError, InputError
 from ..threads import one_blas_thread
+from .flow_regime import turbulence_factors
 from .geometry import BearingGeometry
 from .mesh import Mesh, build_mesh
 
@@ -270,7 +271,7 @@ class ReynoldsProblem:
     density : float, optional
         Lubricant density [kg/m^3]; when given, the linearised turbulence factors
         G_x(Re_h), G_z(Re_h) of Ng-Pan / Elrod-Ng with the handbook's transition rule
-        (:func:`stabkit.film.closed_form.turbulence_factors`) replace the laminar 1/12, with
+        (:func:`stabkit.film.flow_regime.turbulence_factors`) replace the laminar 1/12, with
         the local Reynolds number Re_h = rho omega R h / mu. The friction stays laminar.
     """
 
@@ -308,8 +309,6 @@ class ReynoldsProblem:
         """12 G(Re_h) H^3 and its derivative in H (H^3 and 3 H^2 when laminar)."""
         if self.density is None:
             return H ** 3, 3 * H ** 2
-        from .closed_form import turbulence_factors
-
         ratio = self.geometry.clearance / self.geometry.radius
         Re = self.reynolds_number * H
 
