@@ -1152,7 +1152,7 @@ def fig_coefficients(tables: dict) -> None:
     fig, axes = plt.subplots(len(tables), 2, figsize=(10, 3.0 * len(tables)),
                              constrained_layout=True)
     for row, (lab, t) in zip(axes, tables.items(), strict=True):
-        t.plot(axes=row)
+        t.plot(ax=row)
         row[0].set_title(f"{lab}: stiffness", fontsize=9)
         row[1].set_title(f"{lab}: damping", fontsize=9)
     save_figure(fig, FIGS / "lobed_coefficients.png")

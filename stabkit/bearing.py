@@ -80,15 +80,22 @@ class CoefficientTable:
                 "eccentricity": self.eccentricity.tolist(), "K": self.K.tolist(),
                 "C": self.C.tolist(), "sommerfeld": self.sommerfeld.tolist()}
 
-    def plot(self, axes=None):
+    def plot(self, ax=None):
         """Stiffness and damping against speed (two panels).
+
+        Parameters
+        ----------
+        ax : sequence of two matplotlib.axes.Axes, optional
+            The stiffness panel and the damping panel; a new figure by default.
 
         Returns
         -------
-        ndarray of matplotlib.axes.Axes
+        ndarray or sequence of matplotlib.axes.Axes
+            The two panels drawn on (stiffness, damping).
         """
         import matplotlib.pyplot as plt
 
+        axes = ax
         if axes is None:
             _, axes = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
         f = self.speeds / (2 * np.pi)
@@ -143,11 +150,23 @@ class FrequencyTable:
                 "eccentricity": self.eccentricity.tolist(), "K": self.K.tolist(),
                 "C": self.C.tolist()}
 
-    def plot(self, axes=None):
+    def plot(self, ax=None):
         """Direct and cross-coupled stiffness and damping against speed, one line per whirl
-        ratio (two panels)."""
+        ratio (two panels).
+
+        Parameters
+        ----------
+        ax : sequence of two matplotlib.axes.Axes, optional
+            The stiffness panel and the damping panel; a new figure by default.
+
+        Returns
+        -------
+        ndarray or sequence of matplotlib.axes.Axes
+            The two panels drawn on (stiffness, damping).
+        """
         import matplotlib.pyplot as plt
 
+        axes = ax
         if axes is None:
             _, axes = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
         rpm = self.speeds * 30 / np.pi

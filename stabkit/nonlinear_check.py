@@ -217,18 +217,19 @@ class SpeedCheck:
                 "periodicity": self.periodicity, "agrees": self.agrees,
                 "finding": self.finding}
 
-    def plot(self, axes=None):
+    def plot(self, ax=None):
         """Both orbits overlaid with the bore, and their full spectra
         (:func:`~stabkit.spectrum.plot_comparison`).
 
         Parameters
         ----------
-        axes : sequence of matplotlib.axes.Axes, optional
+        ax : sequence of matplotlib.axes.Axes, optional
             The orbit panel and one spectrum panel per orbit; a new figure by default.
 
         Returns
         -------
-        matplotlib.figure.Figure
+        ndarray or sequence of matplotlib.axes.Axes
+            The panels drawn on: the orbits, then one spectrum per orbit.
         """
         import matplotlib.pyplot as plt
 
@@ -236,16 +237,17 @@ class SpeedCheck:
         if not orbits:
             raise InputError(f"no orbit to plot at {self.speed / (2 * np.pi):.4g} Hz: "
                              f"{self.finding}")
+        axes = ax
         if axes is None:
             _, axes = plt.subplots(1, len(orbits) + 1, figsize=(4.6 + 3.6 * len(orbits), 4.0),
                                    constrained_layout=True)
         # the bore where it is on the orbits' scale
         bore = self.geometry is not None and max(
             o.amplitude for o in orbits.values()) > _BORE_SCALE * self.geometry.clearance
-        fig = plot_comparison(orbits, clearance=bore, axes=axes)
+        plot_comparison(orbits, clearance=bore, axes=axes)
         axes[0].set_title(f"{self.speed / (2 * np.pi):.4g} Hz, orbit at node {self.node + 1}",
                           fontsize=10)
-        return fig
+        return axes
 
 
 @dataclass(frozen=True, eq=False)
@@ -285,12 +287,20 @@ class NonlinearCheck:
                 "elapsed": self.elapsed, "agrees": self.agrees,
                 "points": [p.to_dict() for p in self.points]}
 
-    def plot(self):
+    def plot(self, ax=None):
         """One row per speed: the orbits and their full spectra.
+
+        Parameters
+        ----------
+        ax : 2-D array of matplotlib.axes.Axes, optional
+            One row per speed with a run that reached its end, 1 + (most runs at a speed)
+            columns, as ``plt.subplots(rows, cols, squeeze=False)`` gives; a new figure by
+            default.
 
         Returns
         -------
-        matplotlib.figure.Figure
+        ndarray of matplotlib.axes.Axes
+            The 2-D array of panels drawn on (unused panels switched off).
         """
         import matplotlib.pyplot as plt
 
@@ -299,14 +309,16 @@ class NonlinearCheck:
             raise InputError("no run of the nonlinear check reached its end: "
                              + " ".join(p.finding for p in self.points))
         cols = 1 + max(len(p.results) for p in rows)
-        fig, axes = plt.subplots(len(rows), cols, figsize=(4.6 + 3.6 * (cols - 1),
-                                                           4.0 * len(rows)),
-                                 constrained_layout=True, squeeze=False)
+        axes = ax
+        if axes is None:
+            _, axes = plt.subplots(len(rows), cols, figsize=(4.6 + 3.6 * (cols - 1),
+                                                             4.0 * len(rows)),
+                                   constrained_layout=True, squeeze=False)
         for p, row in zip(rows, axes, strict=True):
-            p.plot(axes=row[:1 + len(p.results)])
-            for ax in row[1 + len(p.results):]:
-                ax.set_axis_off()
-        return fig
+            p.plot(ax=row[:1 + len(p.results)])
+            for a in row[1 + len(p.results):]:
+                a.set_axis_off()
+        return axes
 
 
 def _run(model: TransientModel, duration: float, linear: bool, simulate: dict

@@ -223,7 +223,7 @@ def _nonlinear(design: Design, figures: dict) -> tuple[dict, list[str]]:
 
     result = nonlinear_check(design)
     if any(p.results for p in result.points):
-        figures["nonlinear"] = _png(result.plot())
+        figures["nonlinear"] = _png(result.plot()[0, 0].figure)
     unsettled = [f'{p.speed / (2 * np.pi):.4g} Hz ({p.periodicity["nonlinear"]:.1%})'
                  for p in result.unsettled()]
     notes = [f"nonlinear check: the nonlinear orbit still changes over its last revolution "

@@ -131,19 +131,27 @@ class ThresholdSummary(OnsetMargin):
             "film_solves": self.film_solves, "elapsed_s": self.elapsed,
         }
 
-    def plot(self):
+    def plot(self, ax=None):
         """Campbell diagram and root locus against speed side by side.
+
+        Parameters
+        ----------
+        ax : sequence of two matplotlib.axes.Axes, optional
+            The Campbell panel and the root-locus panel; a new figure by default.
 
         Returns
         -------
-        matplotlib.figure.Figure
+        ndarray or sequence of matplotlib.axes.Axes
+            The two panels drawn on (Campbell diagram, root locus).
         """
         import matplotlib.pyplot as plt
 
-        fig, (a, b) = plt.subplots(1, 2, figsize=(13, 4.5), layout="constrained")
+        if ax is None:
+            _, ax = plt.subplots(1, 2, figsize=(13, 4.5), layout="constrained")
+        a, b = ax
         self.campbell.plot(ax=a).axvline(self.design_speed * _RPM, color="0.4", lw=0.8)
         self.campbell.root_locus().plot(ax=b)
-        return fig
+        return ax
 
 
 def threshold_summary(system: SpeedDependentSystem, design_speed: float,

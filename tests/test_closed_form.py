@@ -302,10 +302,21 @@ def test_short_vectorised_and_outputs():
     d = short_bearing([0.2, 0.5], 0.5).to_dict()
     json.dumps(d)
     assert set(d) >= {"sommerfeld", "attitude", "K", "C", "friction_variable"}
-    fig = short_bearing(np.linspace(0.05, 0.9, 20), 0.5).plot()
-    assert len(fig.axes) == 2 and fig.axes[0].get_xlabel().startswith("eccentricity")
+    axes = short_bearing(np.linspace(0.05, 0.9, 20), 0.5).plot()
+    assert len(axes) == 2 and axes[0].get_xlabel().startswith("eccentricity")
     with pytest.raises(InputError, match="scalar eps"):
         sb.film_coefficients(1.0, 1e-5, 100.0)
+
+
+@pytest.mark.parametrize("result", [short_bearing(np.linspace(0.1, 0.8, 5), 0.5),
+                                    long_bearing(np.linspace(0.1, 0.8, 5), "half")])
+def test_plot_draws_on_the_given_axes(result):
+    import matplotlib.pyplot as plt
+
+    _, given = plt.subplots(1, 2)
+    axes = result.plot(ax=given)
+    assert axes is given
+    assert all(len(a.get_lines()) == 4 for a in given)      # the four entries of K, of C
 
 
 # ----------------------------------------------------------------------------- long bearing

@@ -224,3 +224,16 @@ def test_frequency_table_matches_single_points():
     np.testing.assert_allclose(tab.K[1, 1], one.K, rtol=1e-10)
     np.testing.assert_allclose(tab.C[1, 1], one.C, rtol=1e-10)
     assert np.all(tab.C[:, 0, 0, 0] > tab.C[:, 1, 0, 0])     # damping falls with frequency
+
+
+def test_frequency_table_plot_draws_on_the_given_axes():
+    import matplotlib.pyplot as plt
+
+    from stabkit.bearing import FrequencyTable
+
+    n, m = 3, 2
+    table = FrequencyTable(np.array([100.0, 200.0, 300.0]), np.array([0.0, 0.5]),
+                           np.zeros((n, 2)), np.ones((n, m, 2, 2)), np.ones((n, m, 2, 2)))
+    _, given = plt.subplots(1, 2)
+    assert table.plot(ax=given) is given
+    assert all(len(a.get_lines()) == 2 * m for a in given)   # direct and cross per ratio

@@ -439,8 +439,13 @@ def test_to_dict_and_plot():
 
     g = first_order_gas_bearing(2.0, 1.0, np.linspace(0, 2, 5))
     json.dumps(g.to_dict())
-    fig = g.plot()
-    assert len(fig.axes) == 2
+    axes = g.plot()
+    assert len(axes) == 2
+    import matplotlib.pyplot as plt
+
+    _, given = plt.subplots(1, 2)
+    assert g.plot(ax=given) is given
+    assert all(len(a.get_lines()) == 3 for a in given)      # direct, cross and the zero line
     first_order_gas_bearing(np.geomspace(0.1, 100, 5), 1.0, 0.5).plot()
     with pytest.raises(InputError):
         first_order_gas_bearing([1.0, 2.0], 1.0, [[0.0], [1.0]]).plot()

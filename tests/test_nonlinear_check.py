@@ -5,6 +5,7 @@ its orbits settle within a few revolutions)."""
 import json
 from importlib.resources import files
 
+import matplotlib.pyplot as plt
 import pytest
 from test_transient import rel_diff, short_model, whirl
 
@@ -45,8 +46,18 @@ def test_large_unbalance_the_linear_orbit_leaves_the_bore():
     assert p.amplitude_ratio < 0.9 and p.other_content > 0.1
     assert "the linear orbit leaves the bore" in p.finding
     assert "does not describe the motion" in p.finding
-    fig = NonlinearCheck((p,), 0.1).plot()
-    assert len(fig.axes) == 3
+    assert NonlinearCheck((p,), 0.1).plot().shape == (1, 3)
+
+
+def test_plots_draw_on_the_given_axes():
+    """The check's grid of panels (one row per speed) and one speed's row: the orbits,
+    then one spectrum per run."""
+    p = check_speed(short_model(unbalance=1e-6), 0.1, **RUN)
+    _, given = plt.subplots(1, 3, squeeze=False)
+    assert NonlinearCheck((p,), 0.1).plot(ax=given) is given
+    assert given[0, 0].get_title().endswith(f"orbit at node {p.node + 1}")
+    _, row = plt.subplots(1, 3)
+    assert p.plot(ax=row) is row and all(a.has_data() for a in row)
 
 
 def test_contact_stops_the_nonlinear_run_and_is_reported():
@@ -60,7 +71,7 @@ def test_contact_stops_the_nonlinear_run_and_is_reported():
     assert f"t = {e.time:.4g} s" in p.finding and f"node {e.node + 1}" in p.finding
     assert p.to_dict()["contact"]["nonlinear"]["film_thickness"] == e.film_thickness
     check = NonlinearCheck((p,), 0.1)
-    assert not check.agrees and check.plot().axes
+    assert not check.agrees and check.plot().shape == (1, 2)
     json.dumps(check.to_dict())
 
 

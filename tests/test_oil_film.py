@@ -231,6 +231,21 @@ def test_table_over_speed_continues_from_each_equilibrium():
     np.testing.assert_allclose(table.sommerfeld, 0.58 * speeds / SPEED, rtol=1e-12)
 
 
+def test_coefficient_table_plot_draws_on_the_given_axes():
+    import matplotlib.pyplot as plt
+
+    from stabkit.bearing import CoefficientTable
+
+    n = 3
+    table = CoefficientTable(np.array([100.0, 200.0, 300.0]), np.array([0.0, -10.0]),
+                             np.zeros((n, 2)), np.ones((n, 2, 2)), np.ones((n, 2, 2)),
+                             np.ones(n), name="test")
+    _, given = plt.subplots(1, 2)
+    assert table.plot(ax=given) is given
+    assert all(len(a.get_legend().get_texts()) == 4 for a in given)   # xx, xy, yx, yy
+    assert given[0].get_title() == "test"
+
+
 def test_wrapping_film_system_in_zigzag_order_equals_a_dense_solve():
     """The film of an ungrooved bore wraps round the seam; in the zig-zag order of its theta
     cells its matrix has bandwidth 2 n_z, and the banded Cholesky solution with cavitated

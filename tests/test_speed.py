@@ -123,6 +123,18 @@ def test_threshold_summary(spindle, onset):
     assert summary.plot() is not None
 
 
+def test_threshold_summary_plot_draws_on_the_given_axes(spindle):
+    import matplotlib.pyplot as plt
+
+    summary = threshold_summary(spindle, 300000 * RPM, (20000 * RPM, 600000 * RPM),
+                                campbell_points=4)
+    _, given = plt.subplots(1, 2)
+    axes = summary.plot(ax=given)
+    assert axes is given
+    assert given[0].get_title() == "Campbell diagram"
+    assert given[1].get_title() == "root locus against speed"
+
+
 @pytest.mark.parametrize("kwargs, match", [
     ({"rotor_mass": 0.0}, "rotor mass"),
     ({"eccentricity": None}, "either the load"),

@@ -230,7 +230,7 @@ class GasBearingFirstOrder:
         """k_direct, k_cross, c_direct, c_cross against whirl ratio (or Lambda) on two axes.
 
         The abscissa is the whirl ratio when it is an array, else Lambda (log scale); pass
-        a pair of Axes as ``ax``. Returns the Figure (or the given Axes).
+        a pair of Axes as ``ax``. Returns the pair of Axes drawn on (stiffness, damping).
         """
         import matplotlib.pyplot as plt
 
@@ -245,11 +245,9 @@ class GasBearingFirstOrder:
         else:
             raise InputError("plot needs a 1-D whirl_ratio or a 1-D Lambda, the other one "
                              "fixed.")
-        if ax is None:
-            fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
-            out = fig
-        else:
-            axes = out = ax
+        axes = ax
+        if axes is None:
+            _, axes = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
         for a, pair, unit in ((axes[0], ("k_direct", "k_cross"), "K c / (p_a R L)"),
                               (axes[1], ("c_direct", "c_cross"), "C c \u03c9 / (p_a R L)")):
             for name, ls in zip(pair, ("-", "--")):
@@ -263,7 +261,7 @@ class GasBearingFirstOrder:
             a.legend(frameon=False, fontsize="small")
         axes[0].set_title(f"centred gas bearing, first order, L/D = {self.L_over_D:g}",
                           fontsize="medium", loc="left")
-        return out
+        return axes
 
 
 def first_order_gas_bearing(Lambda, L_over_D: float, whirl_ratio) -> GasBearingFirstOrder:

@@ -155,19 +155,16 @@ def to_list(v):
 
 
 def plot_load_frame_coefficients(eps, K, C, title, ax=None):
-    """Eight coefficients against eps on two axes; returns the Figure (or the given Axes)."""
+    """Eight coefficients against eps on two axes; returns the pair of Axes drawn on."""
     import matplotlib.pyplot as plt
 
     e = np.atleast_1d(eps)
     Kf = np.reshape(K, (-1, 2, 2))
     Cf = np.reshape(C, (-1, 2, 2))
     order = np.argsort(e)
-    if ax is None:
-        fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
-        out = fig
-    else:
-        axes = ax
-        out = ax
+    axes = ax
+    if axes is None:
+        _, axes = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
     styles = {(0, 0): "-", (1, 1): "--", (0, 1): "-.", (1, 0): ":"}
     for a, M, name in ((axes[0], Kf, "K c / W"), (axes[1], Cf, "C c \u03c9 / W")):
         for (i, j), ls in styles.items():
@@ -177,4 +174,4 @@ def plot_load_frame_coefficients(eps, K, C, title, ax=None):
         a.set_yscale("symlog", linthresh=1.0)
         a.legend(frameon=False, fontsize="small")
     axes[0].set_title(title, fontsize="medium", loc="left")
-    return out
+    return axes

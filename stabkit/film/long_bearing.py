@@ -114,7 +114,18 @@ class LongBearing:
         return {k: to_list(getattr(self, k)) for k in self.__dataclass_fields__}
 
     def plot(self, ax=None):
-        """K c/W and C c omega/W against eps (two axes; pass a pair of Axes as ``ax``)."""
+        """K c/W and C c omega/W against eps on two axes.
+
+        Parameters
+        ----------
+        ax : sequence of two matplotlib.axes.Axes, optional
+            The stiffness panel and the damping panel; a new figure by default.
+
+        Returns
+        -------
+        ndarray or sequence of matplotlib.axes.Axes
+            The two panels drawn on (stiffness, damping).
+        """
         return plot_load_frame_coefficients(self.eps, self.K, self.C,
                                             f"infinitely long bearing, {self.film} film", ax)
 
