@@ -24,8 +24,10 @@ from threadpoolctl import threadpool_limits
 from stabkit import FilmCoefficients
 from stabkit.cli import bundled_example
 from stabkit.design import load_design
-from stabkit.fe import Disk, FERotor, fe_rotor_bearing_model
+from stabkit.fe import Disk, FERotor
+from stabkit.fe_modes import fe_campbell, fe_rotor_modes
 from stabkit.flexible import flexible_stability
+from stabkit.models import fe_rotor_bearing_model
 from stabkit.progress import show_progress
 
 ROTOR = FERotor.uniform(0.7, 0.015, 18, beta=1e-5,
@@ -46,11 +48,11 @@ def timed(fn, runs: int = 5) -> tuple[float, object]:
 
 def main() -> None:
     show_progress(False)
-    t, modes = timed(lambda: ROTOR.modes(SPEED, pinned=(2, 16)))
+    t, modes = timed(lambda: fe_rotor_modes(ROTOR, SPEED, pinned=(2, 16)))
     print(f"modes, pinned at nodes 2 and 16 (152 states): {t * 1e3:7.1f} ms; first "
           f"{modes.frequencies[:2].round(2)} Hz")
     speeds = np.linspace(0, 2 * np.pi * 80, 50)
-    t, campbell = timed(lambda: ROTOR.campbell(speeds, pinned=(2, 16), count=6))
+    t, campbell = timed(lambda: fe_campbell(ROTOR, speeds, pinned=(2, 16), count=6))
     print(f"Campbell, 50 speeds:                          {t * 1e3:7.1f} ms; forward "
           f"critical speeds {(campbell.critical_speeds() / 2 / np.pi).round(2)} Hz")
     for modal in (None, 8):

@@ -29,7 +29,7 @@ import numpy as np
 from stabkit.examples import viana2022
 from stabkit.progress import show_progress
 from stabkit.spectrum import plot_comparison
-from stabkit.transient import TRANSIENT_GRID
+from stabkit.fe_films import TRANSIENT_GRID
 
 SPEED_HZ = 35.0
 DURATION = 1.0

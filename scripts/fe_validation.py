@@ -53,8 +53,11 @@ def _example(name: str):
 
 
 def _computed(name: str, rpm: float, quantity: str, unit: str) -> np.ndarray:
+    from stabkit.fe_modes import fe_rotor_modes
+
     rotor, bearings = _example(name)
-    modes = [m for m in rotor.modes(rpm * RPM, bearings).modes if m.mode.natural_freq > 1][:6]
+    modes = [m for m in fe_rotor_modes(rotor, rpm * RPM, bearings).modes
+             if m.mode.natural_freq > 1][:6]
     w = np.array([m.mode.damped_freq if quantity.startswith("damped")
                   else m.mode.natural_freq for m in modes])
     return w / (2 * np.pi) if unit == "Hz" else w
@@ -85,6 +88,7 @@ def _timoshenko_pinned(n: int, L: float, d: float) -> float:
 def _convergence(L: float, d: float, timoshenko: bool) -> list[str]:
     """Rows: elements, the first two errors, observed orders."""
     from stabkit.fe import FERotor
+    from stabkit.fe_modes import fe_rotor_modes
 
     m = _material()
     A, I = np.pi * d**2 / 4, np.pi * d**4 / 64
@@ -97,7 +101,7 @@ def _convergence(L: float, d: float, timoshenko: bool) -> list[str]:
     for n in (4, 8, 16, 32):
         rotor = FERotor.uniform(L, d, n, material=m, shear_deformation=timoshenko,
                                 rotary_inertia=timoshenko)
-        f = np.array([x.mode.natural_freq for x in rotor.modes(0.0, pinned=(0, n)).modes
+        f = np.array([x.mode.natural_freq for x in fe_rotor_modes(rotor, 0.0, pinned=(0, n)).modes
                       if x.mode.natural_freq > 1])[[0, 2]]
         errors.append(f / exact - 1)
         order = ("–" if len(errors) < 2 else
@@ -111,14 +115,16 @@ def _control_check() -> str:
     """Largest relative difference of the python-control model's eigenvalues from the
     assembled matrices' modes, Example 5.9.1 on cross-coupled films at 4000 rpm."""
     from stabkit import FilmCoefficients
-    from stabkit.fe import LinearBearing, fe_rotor_bearing_model
+    from stabkit.fe import LinearBearing
+    from stabkit.fe_modes import fe_rotor_modes
+    from stabkit.models import fe_rotor_bearing_model
 
     rotor, _ = _example("5.9.1")
     film = FilmCoefficients([[1e6, 2e5], [-2e5, 1.2e6]], [[3e3, 200.0], [200.0, 4e3]])
     w = 4000 * RPM
     sys = fe_rotor_bearing_model(rotor, w, {0: film, 6: film})
     a = np.sort_complex(np.linalg.eigvals(np.asarray(sys.A)))
-    b = np.sort_complex(rotor.modes(w, [LinearBearing.from_film(j, film)
+    b = np.sort_complex(fe_rotor_modes(rotor, w, [LinearBearing.from_film(j, film)
                                         for j in (0, 6)]).eigenvalues)
     return (f"The python-control model of Example 5.9.1's rotor on cross-coupled films "
             f"(`fe_rotor_bearing_model`, {a.size} states) against the modes of the "

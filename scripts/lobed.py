@@ -66,7 +66,8 @@ def _model(variant: str, kind: str, preload: float, speed: float):
     """
     from stabkit.examples import viana2022
     from stabkit.fe import FERotor
-    from stabkit.transient import TRANSIENT_GRID, TransientModel
+    from stabkit.fe_films import TRANSIENT_GRID
+    from stabkit.transient import TransientModel
 
     if variant == "chosen":
         return viana2022.model(kind, preload, speed_hz=speed)
@@ -117,7 +118,9 @@ def _forward_modes(model) -> np.ndarray:
     frequency, with the films' eight coefficients at the static equilibrium (the strongly
     damped forward modes, damping ratios above 0.6 here, are the journals' rigid-body
     motions in their films)."""
-    modes = model.rotor.modes(model.speed, bearings=model.linear_bearings())
+    from stabkit.fe_modes import fe_rotor_modes
+
+    modes = fe_rotor_modes(model.rotor, model.speed, bearings=model.linear_bearings())
     forward = np.array([(m.mode.damped_freq / (2 * np.pi), m.mode.damping_ratio)
                         for m in modes.modes
                         if m.mode.whirl == "forward" and m.mode.damping_ratio < 0.3])

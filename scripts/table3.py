@@ -23,7 +23,8 @@ from scipy.optimize import brentq, minimize_scalar
 from stabkit.cli import bundled_example
 from stabkit.design import load_design
 from stabkit.fluids import SILICONE_GRADES, Gas, Oil
-from stabkit.rotor import RigidRotor, RigidRotorSystem, rigid_rotor_modes
+from stabkit.rigid_modes import RigidRotorSystem, rigid_rotor_modes
+from stabkit.rotor import RigidRotor
 from stabkit.speed import SpeedDependentSystem
 from stabkit.stability import damping_ratio, threshold_speed
 from stabkit.support import SqueezeFilmDamper

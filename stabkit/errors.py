@@ -8,7 +8,9 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["InputError", "ConvergenceError", "JournalContact", "positive"]
+import numpy as np
+
+__all__ = ["InputError", "ConvergenceError", "JournalContact", "finite", "matrix2", "positive"]
 
 
 class InputError(ValueError):
@@ -93,3 +95,48 @@ def positive(name: str, value: Any, unit: str = "") -> float:
     if not (v > 0 and v < float("inf")):
         raise InputError(message)
     return v
+
+
+def finite(name: str, value: Any, unit: str) -> float:
+    """``value`` as a float, or an InputError if it is not a finite number.
+
+    Parameters
+    ----------
+    name : str
+        What the value is, for the message.
+    value : Any
+        The value given.
+    unit : str
+        Its unit, for the message (e.g. "rad/s").
+    """
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        v = np.nan
+    if isinstance(value, bool) or not np.isfinite(v):
+        raise InputError(f"{name} must be a finite number [{unit}], got {value!r}.")
+    return v
+
+
+def matrix2(name: str, value: Any, nonnegative_diagonal: bool = True) -> np.ndarray:
+    """A 2x2 matrix from a scalar (isotropic) or a 2x2 array_like, or an InputError.
+
+    Parameters
+    ----------
+    name : str
+        What the matrix is, for the message.
+    value : float or array_like (2, 2)
+        The value given.
+    nonnegative_diagonal : bool
+        Refuse a negative diagonal term (a stiffness or damping that must not be negative).
+    """
+    a = np.asarray(value, dtype=float)
+    if a.ndim == 0:
+        a = a * np.eye(2)
+    if a.shape != (2, 2):
+        raise InputError(f"{name} must be a number or a 2x2 matrix, got shape {a.shape}.")
+    if not np.all(np.isfinite(a)):
+        raise InputError(f"{name} must be finite, got {a.tolist()}.")
+    if nonnegative_diagonal and np.any(np.diag(a) < 0):
+        raise InputError(f"{name} must have a non-negative diagonal, got {a.tolist()}.")
+    return a

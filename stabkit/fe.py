@@ -45,10 +45,12 @@ Supports, models
 ----------------
 Bearings are linear springs and dampers at nodes (:class:`LinearBearing`, from
 :class:`~stabkit.film.coefficients.FilmCoefficients` or 2x2 matrices); ``pinned`` nodes
-have their translations fixed, ``clamped`` nodes all four coordinates. :func:`fe_rotor_model`
+have their translations fixed, ``clamped`` nodes all four coordinates. :func:`stabkit.models.fe_rotor_model`
 is the rotor as a python-control block with the forces at chosen nodes as inputs and their
-motions as outputs, optionally reduced (Craig-Bampton), and :func:`fe_rotor_bearing_model`
-joins it to the film, bush and support blocks of :mod:`stabkit.models` at each bearing.
+motions as outputs, optionally reduced (Craig-Bampton), and
+:func:`stabkit.models.fe_rotor_bearing_model` joins it to the film, bush and support blocks
+at each bearing; :mod:`stabkit.fe_modes` gives the rotor's complex modes and Campbell
+diagram.
 
 References
 ----------
@@ -65,36 +67,26 @@ References
    Comput. Struct. 47 (1993) 473-481: the shape functions behind these matrices.
 .. [5] G. R. Cowper, "The shear coefficient in Timoshenko's beam theory", J. Appl. Mech. 33
    (1966) 335-340.
-.. [6] R. R. Craig, M. C. C. Bampton, "Coupling of substructures for dynamic analyses",
-   AIAA J. 6 (1968) 1313-1319.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
-import control as ct
 import numpy as np
-import scipy.linalg
 
-from .campbell import CampbellDiagram
-from .errors import InputError
+from .errors import InputError, finite, matrix2
 from .errors import positive as _positive
 from .film.coefficients import FilmCoefficients
-from .models import _MOTION, _bush_links, _link, _matrix2, bush_block, support_block
-from .rotor import _film_block, _finite, _is_single
-from .threads import one_blas_thread
-from .stability import Mode, damping_ratio
 
-__all__ = ["STEEL", "Disk", "FECampbell", "FEMatrices", "FEMode", "FEModes", "FERotor",
-           "LinearBearing", "Material", "Shaft", "Unbalance", "beam_element", "cowper_shear_coefficient",
-           "fe_rotor_bearing_model", "fe_rotor_model", "structure_modes"]
+__all__ = ["COORDINATES", "STEEL", "Disk", "FEMatrices", "FERotor", "LinearBearing",
+           "Material", "Shaft", "Unbalance", "beam_element", "cowper_shear_coefficient",
+           "node_index", "plane_indices", "state_matrix"]
 
-_COORDS = ("x", "y", "theta_x", "theta_y")
-_RATES = ("vx", "vy", "theta_vx", "theta_vy")
-_RPM = 30 / np.pi
+#: The coordinates of a node, in their order in the global vector.
+COORDINATES = ("x", "y", "theta_x", "theta_y")
 _GRAVITY = 9.80665
 
 
@@ -136,7 +128,7 @@ class Material:
             G = _positive("shear modulus", self.shear_modulus, "Pa")
             nu = E / (2 * G) - 1
         else:
-            nu = _finite("Poisson's ratio", self.poisson_ratio, "-")
+            nu = finite("Poisson's ratio", self.poisson_ratio, "-")
             G = E / (2 * (1 + nu))
         if not -1 < nu < 0.5:
             raise InputError(f"Poisson's ratio must lie in (-1, 0.5), got {nu:.6g} (from "
@@ -263,7 +255,7 @@ class Shaft:
                 or elements < 1:
             raise InputError(f"number of elements must be a positive integer, got "
                              f"{elements!r}.")
-        nodes = _finite("shaft start", start, "m") + np.linspace(0.0, L, int(elements) + 1)
+        nodes = finite("shaft start", start, "m") + np.linspace(0.0, L, int(elements) + 1)
         return cls(nodes, diameter, inner_diameter, material, shear_deformation,
                    rotary_inertia)
 
@@ -388,8 +380,8 @@ def beam_element(length: float, bending_stiffness: float, mass_per_length: float
     return K, Mt, Mr
 
 
-def _node(value, n_nodes: int, what: str) -> int:
-    """A node index, or an InputError naming ``what`` and the valid range."""
+def node_index(value, n_nodes: int, what: str) -> int:
+    """A node index, or an InputError naming ``what`` (e.g. "bearing") and the valid range."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise InputError(f"{what} node must be an integer node index, got {value!r}.")
     if not 0 <= value < n_nodes:
@@ -424,8 +416,8 @@ class Disk:
                 or self.node < 0:
             raise InputError(f"disk node must be a non-negative integer, got {self.node!r}.")
         object.__setattr__(self, "mass", _positive("disk mass", self.mass, "kg"))
-        idia = _finite("disk diametral inertia", self.diametral_inertia, "kg m^2")
-        ip = _finite("disk polar inertia", self.polar_inertia, "kg m^2")
+        idia = finite("disk diametral inertia", self.diametral_inertia, "kg m^2")
+        ip = finite("disk polar inertia", self.polar_inertia, "kg m^2")
         if idia < 0 or not 0 <= ip <= 2 * idia:
             raise InputError(f"disk inertias must satisfy 0 <= I_p <= 2 I_d (an axially "
                              f"symmetric body), got I_p = {ip:.6g}, I_d = {idia:.6g} kg m^2.")
@@ -454,7 +446,7 @@ class Disk:
         """
         D = _positive("disk outer diameter", outer_diameter, "m")
         t = _positive("disk thickness", thickness, "m")
-        d = _finite("disk inner diameter", inner_diameter, "m")
+        d = finite("disk inner diameter", inner_diameter, "m")
         if not 0 <= d < D:
             raise InputError(f"disk inner diameter must lie in [0, {D:.6g}) m, got {d:.6g}.")
         m = _positive("density", density, "kg/m^3") * np.pi * (D**2 - d**2) * t / 4
@@ -484,9 +476,9 @@ class LinearBearing:
     damping: np.ndarray = 0.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "stiffness", _matrix2("bearing stiffness", self.stiffness,
+        object.__setattr__(self, "stiffness", matrix2("bearing stiffness", self.stiffness,
                                                        nonnegative_diagonal=False))
-        object.__setattr__(self, "damping", _matrix2("bearing damping", self.damping))
+        object.__setattr__(self, "damping", matrix2("bearing damping", self.damping))
 
     @classmethod
     def from_film(cls, node: int, film: FilmCoefficients) -> LinearBearing:
@@ -518,7 +510,7 @@ class FEMatrices:
     C: np.ndarray
 
 
-def _plane_indices(n_nodes: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def plane_indices(n_nodes: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(ia, sa, ib, sb): global index and sign of the planar dofs (w_0, psi_0, w_1, ...) of
     the xz plane (x, theta_y) and of the yz plane (y, -theta_x)."""
     j = np.repeat(4 * np.arange(n_nodes), 2)
@@ -527,7 +519,7 @@ def _plane_indices(n_nodes: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np
     return ia, np.ones(2 * n_nodes), ib, np.tile([1.0, -1.0], n_nodes)
 
 
-def _state_matrix(M: np.ndarray, D: np.ndarray, K: np.ndarray) -> np.ndarray:
+def state_matrix(M: np.ndarray, D: np.ndarray, K: np.ndarray) -> np.ndarray:
     """A of M q'' + D q' + K q = 0 for the state (q, q')."""
     n = M.shape[0]
     MinvKD = np.linalg.solve(M, np.hstack([K, D]))
@@ -569,10 +561,10 @@ class FERotor:
         for d in disks:
             if not isinstance(d, Disk):
                 raise InputError(f"disks must be Disk objects, got {type(d).__name__}.")
-            _node(d.node, self.n_nodes, "disk")
+            node_index(d.node, self.n_nodes, "disk")
         object.__setattr__(self, "disks", disks)
         for name, unit in (("alpha", "1/s"), ("beta", "s")):
-            v = _finite(f"damping {name}", getattr(self, name), unit)
+            v = finite(f"damping {name}", getattr(self, name), unit)
             if v < 0:
                 raise InputError(f"damping {name} must be non-negative [{unit}], got {v}.")
             object.__setattr__(self, name, v)
@@ -617,20 +609,20 @@ class FERotor:
 
     def dof(self, node: int, coordinate: str) -> int:
         """Global index of ``coordinate`` ("x", "y", "theta_x", "theta_y") at ``node``."""
-        if coordinate not in _COORDS:
-            raise InputError(f"coordinate must be one of {_COORDS}, got {coordinate!r}.")
-        return 4 * _node(node, self.n_nodes, "coordinate") + _COORDS.index(coordinate)
+        if coordinate not in COORDINATES:
+            raise InputError(f"coordinate must be one of {COORDINATES}, got {coordinate!r}.")
+        return 4 * node_index(node, self.n_nodes, "coordinate") + COORDINATES.index(coordinate)
 
-    def _nodes(self, nodes, what: str) -> tuple[int, ...]:
+    def node_indices(self, nodes, what: str) -> tuple[int, ...]:
         """Distinct valid node indices."""
-        out = tuple(_node(n, self.n_nodes, what) for n in np.atleast_1d(
+        out = tuple(node_index(n, self.n_nodes, what) for n in np.atleast_1d(
             np.asarray(nodes, dtype=object)).tolist())
         if len(set(out)) != len(out):
             raise InputError(f"{what} nodes must be distinct, got {list(out)}.")
         return out
 
     @cached_property
-    def _planar(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def planar_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(K, M, G) in one bending plane, dofs (w_0, psi_0, w_1, psi_1, ...)."""
         n = 2 * self.n_nodes
         K, M, G = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
@@ -653,8 +645,8 @@ class FERotor:
         (M likewise) and G = S_a^T G_p S_b - S_b^T G_p S_a, with S_a, S_b the signed maps
         from q to the planar dofs (x, theta_y) and (y, -theta_x).
         """
-        Kp, Mp, Gp = self._planar
-        ia, sa, ib, sb = _plane_indices(self.n_nodes)
+        Kp, Mp, Gp = self.planar_matrices
+        ia, sa, ib, sb = plane_indices(self.n_nodes)
         n = self.n_dof
         K, M, G = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
         for idx, sgn in ((ia, sa), (ib, sb)):
@@ -664,7 +656,7 @@ class FERotor:
         G[np.ix_(ib, ia)] -= Gp * np.outer(sb, sa)
         return FEMatrices(M, K, G, self.alpha * M + self.beta * K)
 
-    def _supported(self, bearings, pinned, clamped
+    def supported(self, bearings, pinned, clamped
                    ) -> tuple[FEMatrices, np.ndarray, tuple[int, ...]]:
         """The matrices with bearings added, the free dofs and the bearing nodes."""
         m = self.assemble()
@@ -674,76 +666,15 @@ class FERotor:
             if not isinstance(b, LinearBearing):
                 raise InputError(f"bearings must be LinearBearing objects, got "
                                  f"{type(b).__name__}.")
-            j = _node(b.node, self.n_nodes, "bearing")
+            j = node_index(b.node, self.n_nodes, "bearing")
             xy = slice(4 * j, 4 * j + 2)
             K[xy, xy] += b.stiffness
             C[xy, xy] += b.damping
             nodes.append(j)
-        fixed = [4 * j + k for j in self._nodes(pinned, "pinned") for k in (0, 1)]
-        fixed += [4 * j + k for j in self._nodes(clamped, "clamped") for k in range(4)]
+        fixed = [4 * j + k for j in self.node_indices(pinned, "pinned") for k in (0, 1)]
+        fixed += [4 * j + k for j in self.node_indices(clamped, "clamped") for k in range(4)]
         free = np.setdiff1d(np.arange(self.n_dof), fixed)
         return FEMatrices(m.M, K, m.G, C), free, tuple(nodes)
-
-    def modes(self, speed: float = 0.0, bearings: Sequence[LinearBearing] = (),
-              pinned: Sequence[int] = (), clamped: Sequence[int] = ()) -> FEModes:
-        """Complex modes at shaft speed ``speed`` [rad/s].
-
-        Without bearings or constraints the rotor is free-free: its first modes are the
-        rigid-body ones, at (numerically) zero frequency at rest; at speed the forward
-        conical one becomes the nutation at Omega I_p / I_d of the rigid rotor.
-
-        Parameters
-        ----------
-        speed : float
-            Shaft speed Omega [rad/s].
-        bearings : sequence of LinearBearing
-            Springs and dampers at nodes.
-        pinned : sequence of int
-            Nodes whose translations are fixed (rotations free).
-        clamped : sequence of int
-            Nodes with all four coordinates fixed.
-
-        Returns
-        -------
-        FEModes
-            Modes with Im(s) >= 0 in order of natural frequency |s|.
-        """
-        omega = _finite("speed", speed, "rad/s")
-        m, free, bearing_nodes = self._supported(bearings, pinned, clamped)
-        return structure_modes(self, omega, m.M, m.C + omega * m.G, m.K, free, bearing_nodes,
-                               self._nodes(pinned, "pinned"), self._nodes(clamped, "clamped"))
-
-    def campbell(self, speeds, bearings: Sequence[LinearBearing] | Callable = (),
-                 pinned: Sequence[int] = (), clamped: Sequence[int] = (),
-                 count: int = 8) -> FECampbell:
-        """The ``count`` oscillating modes of lowest natural frequency at each speed.
-
-        Parameters
-        ----------
-        speeds : array_like
-            Increasing, non-negative speeds [rad/s].
-        bearings : sequence of LinearBearing, or callable
-            Springs and dampers, as for :meth:`modes`, or a function speed [rad/s] ->
-            bearings for films that change with speed.
-        pinned, clamped
-            Constraints, as for :meth:`modes`.
-        count : int
-            Number of modes kept at each speed (NaN where fewer oscillate).
-
-        Returns
-        -------
-        FECampbell
-        """
-        w = np.asarray(speeds, dtype=float)
-        if w.ndim != 1 or w.size < 2 or not np.all(np.isfinite(w)) or np.any(w < 0) \
-                or np.any(np.diff(w) <= 0):
-            raise InputError("speeds must be at least two finite, non-negative, increasing "
-                             "values [rad/s].")
-        if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
-            raise InputError(f"count must be a positive integer, got {count!r}.")
-        return FECampbell.from_modes(w, [
-            self.modes(speed, bearings(speed) if callable(bearings) else bearings, pinned,
-                       clamped) for speed in w], count)
 
     def unbalance_force(self, node: int, magnitude: float, speed: float,
                         phase: float = 0.0) -> np.ndarray:
@@ -768,11 +699,11 @@ class FERotor:
         ndarray (n_dof,), complex
             Force phasor [N].
         """
-        j = _node(node, self.n_nodes, "unbalance")
-        me = _finite("unbalance", magnitude, "kg m")
-        omega = _finite("speed", speed, "rad/s")
+        j = node_index(node, self.n_nodes, "unbalance")
+        me = finite("unbalance", magnitude, "kg m")
+        omega = finite("speed", speed, "rad/s")
         f = np.zeros(self.n_dof, dtype=complex)
-        f[4 * j] = me * omega**2 * np.exp(1j * _finite("unbalance phase", phase, "rad"))
+        f[4 * j] = me * omega**2 * np.exp(1j * finite("unbalance phase", phase, "rad"))
         f[4 * j + 1] = -1j * f[4 * j]
         return f
 
@@ -795,7 +726,7 @@ class FERotor:
         ndarray (n_dof,)
             Forces [N] and moments [N m].
         """
-        g = _finite("gravitational acceleration", acceleration, "m/s^2")
+        g = finite("gravitational acceleration", acceleration, "m/s^2")
         d = np.asarray(direction, dtype=float)
         if d.shape != (2,) or not np.all(np.isfinite(d)) or not np.linalg.norm(d) > 0:
             raise InputError(f"gravity direction must be a non-zero (x, y) pair, got "
@@ -808,7 +739,7 @@ class FERotor:
                                                         -L[e]**2 / 12])
         for disk in self.disks:
             planar[2 * disk.node] += g * disk.mass
-        ia, sa, ib, sb = _plane_indices(self.n_nodes)
+        ia, sa, ib, sb = plane_indices(self.n_nodes)
         f = np.zeros(self.n_dof)
         f[ia] += d[0] * sa * planar
         f[ib] += d[1] * sb * planar
@@ -818,8 +749,8 @@ class FERotor:
                     my: float = 0.0) -> np.ndarray:
         """A force (fx, fy) [N] and moment (mx, my) [N m] at a node, as a global vector."""
         f = np.zeros(self.n_dof)
-        j = _node(node, self.n_nodes, "force")
-        f[4 * j:4 * j + 4] = [_finite(n, v, u) for n, v, u in
+        j = node_index(node, self.n_nodes, "force")
+        f[4 * j:4 * j + 4] = [finite(n, v, u) for n, v, u in
                               (("fx", fx, "N"), ("fy", fy, "N"), ("mx", mx, "N m"),
                                ("my", my, "N m"))]
         return f
@@ -849,7 +780,7 @@ class FERotor:
             (x, y, theta_x, theta_y) of each node [m, rad].
         """
         f = self._force(force).astype(float)
-        m, free, _ = self._supported(bearings, pinned, clamped)
+        m, free, _ = self.supported(bearings, pinned, clamped)
         K = m.K[np.ix_(free, free)]
         if np.linalg.cond(K) > 1e13:
             raise InputError("the supports do not hold the rotor (its stiffness matrix is "
@@ -883,505 +814,13 @@ class FERotor:
             Phasors Q of (x, y, theta_x, theta_y) at each node [m, rad].
         """
         f = self._force(force)
-        omega = _finite("speed", speed, "rad/s")
-        w = omega if frequency is None else _finite("frequency", frequency, "rad/s")
-        m, free, _ = self._supported(bearings, pinned, clamped)
+        omega = finite("speed", speed, "rad/s")
+        w = omega if frequency is None else finite("frequency", frequency, "rad/s")
+        m, free, _ = self.supported(bearings, pinned, clamped)
         Z = m.K + 1j * w * (m.C + omega * m.G) - w**2 * m.M
         q = np.zeros(self.n_dof, dtype=complex)
         q[free] = np.linalg.solve(Z[np.ix_(free, free)], f[free])
         return q.reshape(-1, 4)
-
-
-def structure_modes(rotor: FERotor, speed: float, M, D, K, free=None,
-                    bearing_nodes: tuple[int, ...] = (), pinned: tuple[int, ...] = (),
-                    clamped: tuple[int, ...] = ()) -> FEModes:
-    """Complex modes of M q'' + D q' + K q = 0 for a rotor's structure.
-
-    Parameters
-    ----------
-    rotor : FERotor
-        The rotor, whose coordinates come first in q (the shapes are of those).
-    speed : float
-        Shaft speed [rad/s] (recorded; D holds C + Omega G).
-    M, D, K : ndarray (n, n)
-        Matrices of the rotor (n = rotor.n_dof) or of the rotor and further bodies after
-        its coordinates, such as floating bushes (n > rotor.n_dof), bearings included.
-    free : ndarray of int, optional
-        The coordinates not held at zero; all by default.
-    bearing_nodes, pinned, clamped : tuple of int
-        The supports, recorded in the result.
-
-    Returns
-    -------
-    FEModes
-        Modes with Im(s) >= 0 in order of natural frequency |s|.
-    """
-    n = M.shape[0]
-    free = np.arange(n) if free is None else np.asarray(free)
-    sub = np.ix_(free, free)
-    with one_blas_thread():             # small dense problems: one thread is fastest
-        w, V = np.linalg.eig(_state_matrix(M[sub], D[sub], K[sub]))
-    scale = max(np.abs(w).max(), 1.0)
-    keep = np.flatnonzero(w.imag >= -1e-12 * scale)
-    keep = keep[np.lexsort((np.abs(w[keep].imag), np.abs(w[keep])))]
-    shapes = np.zeros((keep.size, n), dtype=complex)
-    shapes[:, free] = V[:free.size, keep].T
-    names = [f"n{j}_{c}" for j in range(rotor.n_nodes) for c in "xy"]
-    modes = [_fe_mode(complex(w[k]), q[:rotor.n_dof].reshape(-1, 4), 1e-12 * scale, names)
-             for k, q in zip(keep, shapes, strict=True)]
-    return FEModes(rotor, speed, modes, w, bearing_nodes, pinned, clamped)
-
-
-def _whirl(shape: np.ndarray) -> str:
-    """Forward or backward from the translations (x, y) of all nodes."""
-    x, y = shape[:, 0], shape[:, 1]
-    fwd, bwd = np.sum(np.abs(x + 1j * y) ** 2), np.sum(np.abs(x - 1j * y) ** 2)
-    return "forward" if fwd >= bwd else "backward"
-
-
-def _fe_mode(s: complex, shape: np.ndarray, tol: float, names: list[str]) -> FEMode:
-    """An FEMode from an eigenvalue and its displacement amplitudes (n_nodes, 4);
-    ``names`` label the translations (x, y) of the nodes in order."""
-    is_real = abs(s.imag) <= tol
-    if is_real:
-        s = complex(s.real, 0.0)
-    trans = shape[:, :2]
-    big = trans.flat[np.argmax(np.abs(trans))]
-    shape = shape / (big if abs(big) > 0 else 1.0)
-    whirl = "none" if is_real else _whirl(shape)
-    amps = dict(zip(names, shape[:, :2].ravel().tolist(), strict=True))
-    logdec = np.inf if is_real else float(-2 * np.pi * s.real / s.imag)
-    mode = Mode(s, abs(s), abs(s.imag), float(damping_ratio(s)), logdec, whirl, amps)
-    return FEMode(mode, shape)
-
-
-@dataclass(frozen=True, eq=False)
-class FEMode:
-    """One mode of the FE rotor.
-
-    Attributes
-    ----------
-    mode : Mode
-        Eigenvalue, frequencies, damping and whirl (from the translations of all nodes).
-    shape : ndarray (n_nodes, 4), complex
-        Amplitudes of (x, y, theta_x, theta_y) at each node, scaled so that the largest
-        translation is 1.
-    """
-
-    mode: Mode
-    shape: np.ndarray
-
-    @property
-    def frequency(self) -> float:
-        """Damped natural frequency [Hz]."""
-        return self.mode.damped_freq / (2 * np.pi)
-
-    def deflection(self) -> np.ndarray:
-        """Real deflection of the dominant whirl component at each node [-].
-
-        (x + i y) for a forward mode, (x - i y) for a backward one, phase-aligned to its
-        largest value and normalised to 1 there.
-        """
-        x, y = self.shape[:, 0], self.shape[:, 1]
-        w = x - 1j * y if self.mode.whirl == "backward" else x + 1j * y
-        return (w / w[np.argmax(np.abs(w))]).real
-
-
-@dataclass(frozen=True, eq=False)
-class FEModes:
-    """Modes of an FE rotor at one speed.
-
-    Attributes
-    ----------
-    rotor : FERotor
-        The rotor.
-    speed : float
-        Shaft speed [rad/s].
-    modes : list of FEMode
-        Modes with Im(s) >= 0, in order of natural frequency |s| (heavily damped modes,
-        such as the high modes under stiffness-proportional damping, come late).
-    eigenvalues : ndarray
-        Every eigenvalue of the state matrix, conjugates included [rad/s].
-    bearing_nodes, pinned, clamped : tuple of int
-        The supports used.
-    """
-
-    rotor: FERotor
-    speed: float
-    modes: list[FEMode]
-    eigenvalues: np.ndarray
-    bearing_nodes: tuple[int, ...] = ()
-    pinned: tuple[int, ...] = ()
-    clamped: tuple[int, ...] = ()
-
-    @property
-    def frequencies(self) -> np.ndarray:
-        """Damped natural frequencies of :attr:`modes` [Hz]."""
-        return np.array([m.frequency for m in self.modes])
-
-    def to_dict(self) -> dict:
-        """Plain-Python form for JSON."""
-        return {"speed": self.speed, "bearing_nodes": list(self.bearing_nodes),
-                "pinned": list(self.pinned), "clamped": list(self.clamped),
-                "modes": [m.mode.to_dict() for m in self.modes]}
-
-    def plot(self, ax=None, count: int = 4, skip_rigid: bool = True):
-        """Mode shapes along the shaft (:meth:`FEMode.deflection` at the nodes).
-
-        Parameters
-        ----------
-        ax : matplotlib.axes.Axes, optional
-            Axes to draw in; a new figure by default.
-        count : int
-            Largest number of modes drawn.
-        skip_rigid : bool
-            Leave out the modes below 1e-6 of the highest frequency (rigid-body modes of a
-            free-free rotor).
-
-        Returns
-        -------
-        matplotlib.axes.Axes
-        """
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            _, ax = plt.subplots(figsize=(6.5, 4))
-        z = self.rotor.shaft.nodes * 1e3
-        top = max((m.mode.natural_freq for m in self.modes), default=0.0)
-        modes = [m for m in self.modes
-                 if not skip_rigid or m.mode.natural_freq > 1e-6 * top][:count]
-        styles, markers = ["-", "--", "-.", ":"], ["o", "s", "^", "v", "D", "x"]
-        for k, m in enumerate(modes):
-            ax.plot(z, m.deflection(), color="k", ls=styles[k % 4], marker=markers[k % 6],
-                    ms=3, label=f"{m.frequency:.4g} Hz, {m.mode.whirl}, "
-                                f"ζ={m.mode.damping_ratio:.3g}")
-        marks = [("bearings", self.bearing_nodes, "^"), ("pinned", self.pinned, "^"),
-                 ("clamped", self.clamped, "s")]
-        for label, nodes, marker in marks:
-            if nodes:
-                ax.plot(z[list(nodes)], np.zeros(len(nodes)), marker, color="0.4", ms=9,
-                        ls="none", label=label)
-        if self.rotor.disks:
-            dz = z[[d.node for d in self.rotor.disks]]
-            ax.plot(dz, np.zeros(dz.size), "|", color="k", ms=25, mew=3, ls="none",
-                    label="disks")
-        ax.axhline(0, color="0.6", lw=0.8)
-        ax.set_xlabel("axial position z [mm]")
-        ax.set_ylabel("normalised deflection [-]")
-        ax.set_title(f"FE rotor modes at {self.speed * _RPM:.6g} rpm")
-        ax.legend(fontsize=7)
-        return ax
-
-
-@dataclass(frozen=True, eq=False)
-class FECampbell:
-    """The lowest oscillating modes of an FE rotor against speed.
-
-    Attributes
-    ----------
-    speeds : ndarray (n,)
-        Speeds [rad/s].
-    eigenvalues : ndarray (n, m), complex
-        Eigenvalues with Im(s) > 0 of lowest |s| at each speed, in that order (NaN where
-        fewer modes oscillate) [rad/s].
-    whirl : ndarray (n, m) of str
-        "forward" or "backward" for each ("none" in the NaN places).
-    """
-
-    speeds: np.ndarray
-    eigenvalues: np.ndarray
-    whirl: np.ndarray
-
-    @classmethod
-    def from_modes(cls, speeds, modes: Sequence[FEModes], count: int = 8) -> FECampbell:
-        """The ``count`` oscillating modes of lowest natural frequency of each FEModes.
-
-        Parameters
-        ----------
-        speeds : ndarray (n,)
-            Speeds [rad/s].
-        modes : sequence of FEModes
-            The modes at each speed.
-        count : int
-            Modes kept at each speed (NaN where fewer oscillate).
-        """
-        s = np.full((len(speeds), count), np.nan + 0j)
-        whirl = np.full((len(speeds), count), "none", dtype=object)
-        for i, at in enumerate(modes):
-            osc = [m for m in at.modes if m.mode.whirl != "none"][:count]
-            s[i, :len(osc)] = [m.mode.eigenvalue for m in osc]
-            whirl[i, :len(osc)] = [m.mode.whirl for m in osc]
-        return cls(np.asarray(speeds, dtype=float), s, whirl)
-
-    @property
-    def frequencies(self) -> np.ndarray:
-        """Damped natural frequencies [Hz]."""
-        return self.eigenvalues.imag / (2 * np.pi)
-
-    @property
-    def diagram(self) -> CampbellDiagram:
-        """The same data as a :class:`~stabkit.campbell.CampbellDiagram` (coloured by
-        damping, root locus)."""
-        return CampbellDiagram(self.speeds, self.eigenvalues)
-
-    def critical_speeds(self, whirl: str = "forward",
-                        damping_ratio_max: float | None = None) -> np.ndarray:
-        """Speeds at which a mode's damped frequency equals the speed (1x) [rad/s].
-
-        Found by linear interpolation between the speeds where f - Omega changes sign, on a
-        mode of the given whirl at both ends of the interval.
-
-        Parameters
-        ----------
-        whirl : {"forward", "backward"}
-            Whirl direction of the modes.
-        damping_ratio_max : float, optional
-            Keep only crossings of modes whose damping ratio is below this at both ends
-            (e.g. 0.2: an amplification factor 1 / (2 zeta) of at least 2.5, below which
-            API 684 counts a mode as critically damped); all by default.
-        """
-        if whirl not in ("forward", "backward"):
-            raise InputError(f"whirl must be 'forward' or 'backward', got {whirl!r}.")
-        d = self.eigenvalues.imag - self.speeds[:, None]
-        same = (self.whirl[:-1] == whirl) & (self.whirl[1:] == whirl)
-        if damping_ratio_max is not None:
-            zeta = -self.eigenvalues.real / np.abs(self.eigenvalues)
-            light = np.where(np.isfinite(zeta), zeta, np.inf) < damping_ratio_max
-            same &= light[:-1] & light[1:]
-        i, k = np.nonzero(same & (np.sign(d[:-1]) != np.sign(d[1:])))
-        w0, w1 = self.speeds[i], self.speeds[i + 1]
-        return np.sort(w0 - d[i, k] * (w1 - w0) / (d[i + 1, k] - d[i, k]))
-
-    def to_dict(self) -> dict:
-        """Plain-Python form for JSON."""
-        f = self.frequencies
-        return {"speeds_rpm": (self.speeds * _RPM).tolist(),
-                "frequencies_Hz": np.where(np.isfinite(f), f, None).tolist(),
-                "whirl": self.whirl.tolist(),
-                "critical_speeds_rpm": (self.critical_speeds() * _RPM).tolist()}
-
-    def plot(self, ax=None):
-        """Frequencies against speed: forward whirl solid triangles up, backward open
-        triangles down, the 1x line and the forward critical speeds.
-
-        Returns
-        -------
-        matplotlib.axes.Axes
-        """
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            _, ax = plt.subplots(figsize=(6.5, 4.5))
-        rpm = self.speeds * _RPM
-        f = self.frequencies
-        for k in range(f.shape[1]):
-            ax.plot(rpm, f[:, k], color="0.7", lw=0.8, zorder=1)
-        x = np.broadcast_to(rpm[:, None], f.shape)
-        fwd, bwd = self.whirl == "forward", self.whirl == "backward"
-        ax.plot(x[fwd], f[fwd], "^", color="k", ms=4, ls="none", label="forward whirl")
-        ax.plot(x[bwd], f[bwd], "v", mfc="none", color="k", ms=4, ls="none",
-                label="backward whirl")
-        ax.plot(rpm, rpm / 60, "k--", lw=0.8, label="1x")
-        crit = self.critical_speeds()
-        if crit.size:
-            ax.plot(crit * _RPM, crit / (2 * np.pi), "o", mfc="none", color="k", ms=9,
-                    ls="none", label="critical speeds (forward)")
-        ax.set_ylim(0, 1.1 * np.nanmax(f) if np.isfinite(f).any() else 1.0)
-        ax.set_xlabel("speed [rpm]")
-        ax.set_ylabel("damped natural frequency [Hz]")
-        ax.set_title("Campbell diagram of the FE rotor")
-        ax.legend(fontsize=8, loc="upper left")
-        return ax
-
-
-def _craig_bampton(rotor: FERotor, nodes: tuple[int, ...], count: int
-                   ) -> tuple[np.ndarray, list[str]]:
-    """Craig-Bampton basis (n_dof, 2 (len(nodes) + count)) and its coordinate names.
-
-    Per bending plane: one constraint mode per interface node (a unit translation there,
-    the other interface nodes pinned, no load elsewhere: rigid-body motions and static
-    deflections are exact) and the ``count`` lowest modes of the rotor pinned at the
-    interface nodes; the same basis in both planes, x and y copies side by side.
-    """
-    if len(nodes) < 2:
-        raise InputError(f"modal reduction needs at least two interface nodes (bearings) to "
-                         f"pin the rotor on, got {len(nodes)}.")
-    Kp, Mp, _ = rotor._planar
-    b = 2 * np.array(nodes)
-    i = np.setdiff1d(np.arange(Kp.shape[0]), b)
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) \
-            or not 0 <= count <= i.size:
-        raise InputError(f"modal must be a number of modes from 0 to {i.size}, got "
-                         f"{count!r}.")
-    T = np.zeros((Kp.shape[0], b.size + count))
-    T[b, :b.size] = np.eye(b.size)
-    T[i, :b.size] = -np.linalg.solve(Kp[np.ix_(i, i)], Kp[np.ix_(i, b)])
-    if count:
-        T[i, b.size:] = scipy.linalg.eigh(Kp[np.ix_(i, i)], Mp[np.ix_(i, i)],
-                                          subset_by_index=[0, count - 1])[1]
-    ia, sa, ib, sb = _plane_indices(rotor.n_nodes)
-    Phi = np.zeros((rotor.n_dof, 2 * T.shape[1]))
-    Phi[ia, 0::2] = sa[:, None] * T
-    Phi[ib, 1::2] = sb[:, None] * T
-    names = [f"n{j}" for j in nodes] + [f"m{k}" for k in range(count)]
-    return Phi, names
-
-
-def fe_rotor_model(rotor: FERotor, speed: float, bearing_nodes: Sequence[int],
-                   modal: int | None = None, *, bearings: Sequence[LinearBearing] = (),
-                   name: str = "rotor") -> ct.StateSpace:
-    """The FE rotor at speed Omega as a python-control block.
-
-    Parameters
-    ----------
-    rotor : FERotor
-        The rotor (free-free unless ``bearings`` are given).
-    speed : float
-        Shaft speed Omega [rad/s] (gyroscopic coupling).
-    bearing_nodes : sequence of int
-        Nodes with force inputs and motion outputs: the bearings to join film blocks to,
-        and any node to load (a disk, for unbalance).
-    modal : int, optional
-        Keep ``modal`` modes per bending plane (Craig-Bampton reduction): the coordinates
-        are the translations of the ``bearing_nodes`` (constraint modes, which carry the
-        rigid-body motion and the static deflection exactly) and the ``modal`` lowest modes
-        of the rotor pinned at the ``bearing_nodes``. None for the full model.
-    bearings : sequence of LinearBearing
-        Linear supports built into the block (not through inputs).
-    name : str
-        Block name.
-
-    Returns
-    -------
-    control.StateSpace
-        Inputs ``Fx_<j>, Fy_<j>`` [N] (force on the shaft at node j), outputs
-        ``x_<j>, y_<j>`` [m] and ``vx_<j>, vy_<j>`` [m/s] for each j in ``bearing_nodes``.
-        States: full model ``n<j>_x, n<j>_y, n<j>_theta_x, n<j>_theta_y`` of every node and
-        their rates ``n<j>_vx, ..., n<j>_theta_vy``; reduced model ``n<j>_x, n<j>_y``
-        (interface translations), ``m<k>_x, m<k>_y`` (pinned-mode amplitudes in the two
-        planes) and their rates ``n<j>_vx``, ``m<k>_vx``, ....
-    """
-    omega = _finite("speed", speed, "rad/s")
-    nodes = rotor._nodes(bearing_nodes, "bearing")
-    if not nodes:
-        raise InputError("the FE rotor block needs at least one node with force inputs.")
-    m, _, _ = rotor._supported(bearings, (), ())
-    T = np.zeros((2 * len(nodes), rotor.n_dof))
-    for k, j in enumerate(nodes):
-        T[2 * k, 4 * j], T[2 * k + 1, 4 * j + 1] = 1.0, 1.0
-    if modal is None:
-        Phi = np.eye(rotor.n_dof)
-        disp = [f"n{j}_{c}" for j in range(rotor.n_nodes) for c in _COORDS]
-        rate = [f"n{j}_{c}" for j in range(rotor.n_nodes) for c in _RATES]
-    else:
-        Phi, names = _craig_bampton(rotor, nodes, modal)
-        disp = [f"{n}_{c}" for n in names for c in "xy"]
-        rate = [f"{n}_v{c}" for n in names for c in "xy"]
-    Mr, Kr = Phi.T @ m.M @ Phi, Phi.T @ m.K @ Phi
-    A = _state_matrix(Mr, Phi.T @ (m.C + omega * m.G) @ Phi, Kr)
-    n = Phi.shape[1]
-    B = np.vstack([np.zeros((n, T.shape[0])), np.linalg.solve(Mr, (T @ Phi).T)])
-    C = np.zeros((4 * len(nodes), 2 * n))
-    TP = T @ Phi
-    for k in range(len(nodes)):
-        C[4 * k:4 * k + 2, :n] = TP[2 * k:2 * k + 2]
-        C[4 * k + 2:4 * k + 4, n:] = TP[2 * k:2 * k + 2]
-    inputs = [f"F{d}_{j}" for j in nodes for d in "xy"]
-    outputs = [f"{s}_{j}" for j in nodes for s in ("x", "y", "vx", "vy")]
-    return ct.ss(A, B, C, np.zeros((C.shape[0], B.shape[1])), name=name,
-                 states=disp + rate, inputs=inputs, outputs=outputs)
-
-
-def _per_node(name: str, value, nodes: tuple[int, ...]) -> list:
-    """One value per bearing node from a single value or a mapping node -> value."""
-    if isinstance(value, Mapping):
-        if set(value) != set(nodes):
-            raise InputError(f"{name} must be given for the bearing nodes {sorted(nodes)}, "
-                             f"got nodes {sorted(value)}.")
-        return [value[j] for j in nodes]
-    if _is_single(value):
-        return [value] * len(nodes)
-    raise InputError(f"{name} must be one value for every bearing (a number, a 2x2 matrix) "
-                     f"or a mapping from bearing node to value, got {value!r}.")
-
-
-def fe_rotor_bearing_model(rotor: FERotor, speed: float, films: Mapping, bush_mass=None,
-                           support_stiffness=None, support_damping=None, *,
-                           force_nodes: Sequence[int] | None = None,
-                           modal: int | None = None) -> ct.StateSpace:
-    """FE rotor on fluid films at nodes, each rigidly mounted or in a bush on a support.
-
-    The bearing at node j has the blocks ``film<j>`` (and ``bush<j>``, ``support<j>``) of
-    :mod:`stabkit.models`, joined to the rotor block of :func:`fe_rotor_model` by
-    :func:`control.interconnect`, as :func:`stabkit.rotor.two_bearing_model` does for the
-    rigid rotor.
-
-    Parameters
-    ----------
-    rotor : FERotor
-        The rotor.
-    speed : float
-        Shaft speed Omega [rad/s] (gyroscopics; evaluate the films at the same speed).
-    films : mapping int -> FilmCoefficients or RationalImpedance
-        Film at each bearing node.
-    bush_mass : float or mapping, optional
-        Bush mass m_b [kg] for every bearing, or per bearing node; None for rigidly mounted
-        films.
-    support_stiffness : float, array_like (2, 2), RationalImpedance or mapping, optional
-        Support stiffness k_e [N/m] (see :func:`stabkit.models.support_block`).
-    support_damping : float, array_like (2, 2) or mapping, optional
-        Support damping c_e [N s/m].
-    force_nodes : sequence of int, optional
-        Nodes with external force inputs; the disk nodes by default (the bearing nodes for
-        a rotor without disks).
-    modal : int, optional
-        Modal reduction of the rotor block (see :func:`fe_rotor_model`).
-
-    Returns
-    -------
-    control.StateSpace
-        Inputs ``Fx_<j>, Fy_<j>`` [N] at the force nodes; outputs ``x_<j>, y_<j>`` [m] at
-        the bearing and force nodes and, on supports, ``xb_<j>, yb_<j>`` [m] of each bush.
-    """
-    if not isinstance(films, Mapping) or not films:
-        raise InputError("films must be a mapping from bearing node to FilmCoefficients or "
-                         "RationalImpedance.")
-    bearing = rotor._nodes(sorted(films), "bearing")
-    if force_nodes is None:
-        force_nodes = sorted({d.node for d in rotor.disks}) or bearing
-    loads = rotor._nodes(force_nodes, "force")
-    parts = (bush_mass, support_stiffness, support_damping)
-    if any(p is None for p in parts) and not all(p is None for p in parts):
-        raise InputError("bush_mass, support_stiffness and support_damping must be given "
-                         "together (or none of them for rigidly mounted films).")
-    relative = bush_mass is not None
-    nodes = tuple(sorted(set(bearing) | set(loads)))
-    blocks = [fe_rotor_model(rotor, speed, nodes, modal)]
-    connections = []
-    for j in bearing:
-        f = f"film{j}"
-        blocks.append(_film_block(films[j], relative, f))
-        connections += (_link(f, "rotor", [(s, f"{s}_{j}") for s, _ in _MOTION])
-                        + _link("rotor", f, [(f"Fx_{j}", "Fx"), (f"Fy_{j}", "Fy")]))
-    if relative:
-        per = [_per_node(n, v, bearing) for n, v in
-               (("bush mass", bush_mass), ("support stiffness", support_stiffness),
-                ("support damping", support_damping))]
-        for j, mb, ke, ce in zip(bearing, *per, strict=True):
-            f, b, sup = f"film{j}", f"bush{j}", f"support{j}"
-            blocks += [bush_block(mb, b), support_block(ke, ce, sup)]
-            connections += _bush_links(f, b, sup)
-    inputs = [f"F{d}_{j}" for j in loads for d in "xy"]
-    outputs = [f"{s}_{j}" for j in nodes for s in "xy"]
-    outlist = [f"rotor.{s}" for s in outputs]
-    if relative:
-        outlist += [f"bush{j}.{s}" for j in bearing for s in "xy"]
-        outputs += [f"{s}b_{j}" for j in bearing for s in "xy"]
-    unused = [f"rotor.v{s}_{j}" for j in nodes if j not in bearing for s in "xy"]
-    return ct.interconnect(blocks, connections=connections,
-                           inplist=[f"rotor.{u}" for u in inputs], inputs=inputs,
-                           outlist=outlist, outputs=outputs, ignore_outputs=unused,
-                           name="fe_rotor_bearing")
 
 
 @dataclass(frozen=True)

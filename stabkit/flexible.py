@@ -2,11 +2,12 @@
 threshold speed of the FE rotor on the eight coefficients of each bearing.
 
 At each speed the films are linearised at the static equilibrium of the FE rotor in them
-(:meth:`TransientModel.equilibrium`: the two bearings carry the reactions of the rotor
-pinned at its bearings, each journal at its own equilibrium), on the bearing's own grid.
-The modes are those of M q'' + (C + Omega G + C_f) q' + (K + K_f) q = 0
-(:meth:`FERotor.modes`); the threshold is the lowest speed at which the python-control
-model of the rotor on its film blocks (:func:`stabkit.fe.fe_rotor_bearing_model`) has an
+(:meth:`stabkit.fe_films.RotorOnFilms.equilibrium`: the two bearings carry the reactions of
+the rotor pinned at its bearings, each journal at its own equilibrium), on the bearing's own
+grid. The modes are those of M q'' + (C + Omega G + C_f) q' + (K + K_f) q = 0
+(:meth:`stabkit.fe_films.RotorOnFilms.modes`); the threshold is the lowest speed at which the
+python-control model of the rotor on its film blocks
+(:func:`stabkit.models.fe_rotor_bearing_model`) has an
 eigenvalue in the right half-plane (:func:`stabkit.stability.threshold_speed`: a grid to
 bracket it, then Brent's method). The films of every speed are solved once and kept.
 
@@ -34,13 +35,15 @@ import numpy as np
 from .campbell import CampbellDiagram
 from .errors import InputError
 from .errors import positive as _positive
-from .fe import FECampbell, FEMode, FEModes, FERotor, fe_rotor_bearing_model
+from .fe import FERotor
+from .fe_films import RotorOnFilms
+from .fe_modes import FECampbell, FEMode, FEModes
 from .film.coefficients import FilmCoefficients
+from .models.fe_rotor import fe_rotor_bearing_model
 from .progress import progress
 from .stability import ThresholdSpeed, threshold_speed
 from .threads import one_blas_thread
 from .threshold import OnsetMargin
-from .transient import TransientModel
 
 if TYPE_CHECKING:
     from .design import Design
@@ -60,37 +63,37 @@ class FlexibleRotorSystem:
 
     Attributes
     ----------
-    transient : TransientModel
+    on_films : RotorOnFilms
         The rotor on its bearings at the speed; its static equilibrium gives the films.
     """
 
-    transient: TransientModel
+    on_films: RotorOnFilms
 
     @property
     def rotor(self) -> FERotor:
         """The rotor."""
-        return self.transient.rotor
+        return self.on_films.rotor
 
     @property
     def speed(self) -> float:
         """Shaft speed [rad/s]."""
-        return self.transient.speed
+        return self.on_films.speed
 
     @property
     def films(self) -> dict[int, FilmCoefficients]:
         """The film of each bearing node at its static equilibrium."""
-        return dict(self.transient.equilibrium().films)
+        return dict(self.on_films.equilibrium().films)
 
     def model(self):
         """The python-control model of the rotor on its film (bush and support) blocks
-        (:func:`~stabkit.fe.fe_rotor_bearing_model`)."""
-        bushes = self.transient.bushes
+        (:func:`~stabkit.models.fe_rotor_bearing_model`)."""
+        bushes = self.on_films.bushes
         parts = [{j: b[k] for j, b in bushes.items()} if bushes else None for k in range(3)]
         return fe_rotor_bearing_model(self.rotor, self.speed, self.films, *parts)
 
     def modes(self) -> FEModes:
-        """The modes of the linear model (:meth:`TransientModel.modes`)."""
-        return self.transient.modes()
+        """The modes of the linear model (:meth:`RotorOnFilms.modes`)."""
+        return self.on_films.modes()
 
 
 @dataclass(eq=False)
@@ -102,7 +105,7 @@ class FlexibleSpeedSystem:
     design : Design
         A design with ``[shaft]``.
     models : dict
-        Speed [rad/s] -> TransientModel on the bearing's own grid (the cache; its static
+        Speed [rad/s] -> RotorOnFilms on the bearing's own grid (the cache; its static
         equilibrium is solved when first asked for).
     """
 
@@ -118,7 +121,12 @@ class FlexibleSpeedSystem:
         """The rotor on its films at ``speed`` [rad/s]."""
         w = _positive("speed", speed, "rad/s")
         if w not in self.models:
-            self.models[w] = self.design.transient_model(w, grid=self.design.bearing.grid)
+            d = self.design
+            bush = {} if d.rigid_support else {
+                "bush_mass": d.bush_mass, "support_stiffness": d.support_stiffness,
+                "support_damping": d.support_damping}
+            self.models[w] = RotorOnFilms(d.fe_rotor, w, {j: d.bearing for j in d.bearing_nodes},
+                                          d.static_force, d.bearing.grid, **bush)
         return FlexibleRotorSystem(self.models[w])
 
 

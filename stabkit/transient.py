@@ -1,4 +1,4 @@
-"""Time integration of an FE rotor on oil films: static equilibrium, then Newmark-Newton.
+"""Time integration of an FE rotor on oil films: Newmark-Newton from the static equilibrium.
 
 Equations
 ---------
@@ -23,13 +23,8 @@ with f_s the static loads (weight, a static force), F_u the unbalance phasor
   1 to 10 %: an error of the grid that the nonlinear model shares);
 * a :class:`FilmCoefficients` support: f_j = -K u_j - C u_j' about the bearing centre.
 
-Static equilibrium
-------------------
-With two bearings the rotor is statically determinate: the reactions of the rotor pinned at
-its bearings are the loads the films carry, and each journal's position follows from
-:func:`~stabkit.film.incompressible.equilibrium`. Newton on the whole rotor, with the film
-stiffness at the bearings, then closes the balance (no iteration for two bearings; the
-general case for more).
+The supports, the static equilibrium and the linearisation are those of
+:mod:`stabkit.fe_films`.
 
 Newmark average acceleration with Newton-Raphson
 ------------------------------------------------
@@ -89,7 +84,7 @@ consistent with the linear films and close to consistent with the nonlinear ones
 Contact
 -------
 After every step the minimum film thickness of each oil bearing (over its lobes, on 0.25
-deg) is compared with a contact limit, :data:`CONTACT_LIMIT` of the clearance by default;
+deg) is compared with a contact limit, :data:`~stabkit.fe_films.CONTACT_LIMIT` of the clearance by default;
 below it the run stops with :class:`~stabkit.errors.JournalContact` (time, node, film
 thickness). A linear film has no bore and is not checked.
 
@@ -97,7 +92,7 @@ Cost
 ----
 Every Newton iteration solves the film of each bearing (an active-set solve warm-started from
 the previous cavitated set) and its perturbation, so the film grid sets the cost:
-:data:`TRANSIENT_GRID` by default (benchmarks/bench_transient.py gives its accuracy against
+:data:`~stabkit.fe_films.TRANSIENT_GRID` by default (benchmarks/bench_transient.py gives its accuracy against
 finer grids and its time per simulated second).
 
 References
@@ -115,7 +110,6 @@ References
 
 from __future__ import annotations
 
-import dataclasses
 import time as _time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -125,40 +119,20 @@ import numpy as np
 import scipy.linalg as sla
 
 from .bearing import JournalBearing
-from .errors import ConvergenceError, InputError, JournalContact
+from .errors import ConvergenceError, InputError
 from .errors import positive as _positive
-from .fe import FEModes, FERotor, LinearBearing, Unbalance, _node, _per_node, structure_modes
-from .film.coefficients import FilmCoefficients
+from .fe import FERotor, LinearBearing, Unbalance, node_index
+from .fe_films import (TRANSIENT_GRID, RotorOnFilms, StaticEquilibrium, support_forces,
+                       support_jacobians)
+from .fe_modes import FEModes
 from .film.geometry import BearingGeometry
-from .film.incompressible import (
-    ReynoldsProblem,
-    _contact_radius,
-    coefficients_at,
-    equilibrium,
-    minimum_film_thickness,
-)
-from .models import _matrix2, _support_stiffness
+from .film.incompressible import ReynoldsProblem, _contact_radius
 from .progress import progress
 from .spectrum import FullSpectrum, Orbit
 from .threads import one_blas_thread
 
-__all__ = ["CONTACT_LIMIT", "TRANSIENT_GRID", "FilmSupport", "LinearSupport", "NewmarkHistory",
-           "StaticEquilibrium", "TransientModel", "TransientResult",
-           "frequency_error", "newmark"]
-
-#: Film grid of the transient runs (cells around the circumference, over half the length):
-#: divisible by 2, 3 and 4 so that lobes meet on cell faces. For the seed's four lobed
-#: bearings at 35 Hz it gives the static eccentricity within 2 %, the stiffness within 2 %
-#: and the damping within 4.5 % of the default 192 x 12 grid, at a third to a sixth of the
-#: cost per solve; the orbit of the paper's rotor at 35 Hz within 1.4 % (elliptical,
-#: preload 0.25) and 3.5 % (three-lobe, 0.8) of the one on 192 x 12
-#: (benchmarks/bench_transient.py --accuracy).
-TRANSIENT_GRID = (48, 6)
-
-CONTACT_LIMIT = 0.01
-"""Default contact limit: a run stops when a journal's minimum film thickness falls below
-this fraction of its bearing's clearance c [-] (0.9 um for the seed's 90 um, the order of
-the combined roughness of ground journals and bored bearings)."""
+__all__ = ["NewmarkHistory", "TransientModel", "TransientResult", "frequency_error",
+           "newmark"]
 
 _STARTS = ("rest", "harmonic")
 
@@ -178,105 +152,6 @@ def frequency_error(omega_dt) -> np.ndarray:
     """
     h = 0.5 * np.asarray(omega_dt, dtype=float)
     return np.tan(h) / h - 1.0
-
-
-# ----------------------------------------------------------------------------- supports
-
-class FilmSupport:
-    """Oil film at a node: force and Jacobian from a Reynolds solve at the journal state.
-
-    Parameters
-    ----------
-    node : int
-        Bearing node (the journal's translations are the node's x and y).
-    problem : ReynoldsProblem
-        The film at the shaft speed (its grid sets cost and accuracy).
-    contact_limit : float, optional
-        Film thickness [m] below which the journal touches the bore (:meth:`check`);
-        CONTACT_LIMIT times the clearance by default.
-
-    Notes
-    -----
-    :meth:`force` solves the film at (u/c, u') with the squeeze term, starting the active-set
-    iteration from the previous cavitated set; :meth:`jacobian` gives K and C of the last
-    solved state (perturbation on its cavitated set, the derivative Newton needs).
-    """
-
-    def __init__(self, node: int, problem: ReynoldsProblem,
-                 contact_limit: float | None = None) -> None:
-        self.node = int(node)
-        self.problem = problem
-        self.geometry = problem.geometry
-        self.clearance = problem.geometry.clearance
-        self.contact_limit = (CONTACT_LIMIT * self.clearance if contact_limit is None
-                              else _positive("contact limit", contact_limit, "m"))
-        self.solves = 0
-        self._active: np.ndarray | None = None
-        self._state = None
-
-    def force(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """Film force on the journal [N] at displacement u [m] and velocity v [m/s].
-
-        Raises
-        ------
-        InputError
-            When the journal touches the bore.
-        """
-        sol = self.problem.solve(u[0] / self.clearance, u[1] / self.clearance, v[0], v[1],
-                                 active=self._active)
-        self.solves += 1
-        self._active = sol.cavitated.ravel()
-        self._state = sol._state
-        return sol.force
-
-    def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
-        """(K, C) [N/m, N s/m] at the last state of :meth:`force`."""
-        return self._state.perturbation(boundary=False)
-
-    def check(self, u: np.ndarray, t: float) -> None:
-        """Raise :class:`JournalContact` if the film at u [m] (time t [s]) is thinner
-        than the contact limit."""
-        c = self.clearance
-        h = c * minimum_film_thickness(self.geometry, u[0] / c, u[1] / c)
-        if h < self.contact_limit:
-            raise JournalContact(t, self.node, h, self.contact_limit)
-
-
-class LinearSupport:
-    """Linear film f = f0 - K (u - u0) - C u' at a node.
-
-    Parameters
-    ----------
-    node : int
-        Bearing node.
-    stiffness, damping : array_like (2, 2)
-        K [N/m] and C [N s/m].
-    force0 : array_like (2,)
-        Force f0 at u = u0 and rest [N].
-    position0 : array_like (2,)
-        Position u0 [m].
-    """
-
-    def __init__(self, node: int, stiffness, damping, force0=(0.0, 0.0),
-                 position0=(0.0, 0.0)) -> None:
-        self.node = int(node)
-        self.K = np.asarray(stiffness, dtype=float)
-        self.C = np.asarray(damping, dtype=float)
-        self.f0 = np.asarray(force0, dtype=float)
-        self.u0 = np.asarray(position0, dtype=float)
-        self.solves = 0
-
-    def force(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """f0 - K (u - u0) - C v [N]."""
-        return self.f0 - self.K @ (u - self.u0) - self.C @ v
-
-    def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
-        """(K, C) [N/m, N s/m]."""
-        return self.K, self.C
-
-    def check(self, u: np.ndarray, t: float) -> None:
-        """Nothing to check: a linear film has no bore (its orbit may leave it, which
-        :func:`stabkit.nonlinear_check.check_speed` reports)."""
 
 
 # ----------------------------------------------------------------------------- Newmark
@@ -335,26 +210,10 @@ class _Step:
         return self.eye + self.F @ (Kf + 2.0 / self.dt * Cf)
 
 
-def _blocks(supports) -> tuple[np.ndarray, np.ndarray]:
-    """Block-diagonal K_f and C_f of all supports at their last states."""
-    m = 2 * len(supports)
-    Kf, Cf = np.zeros((m, m)), np.zeros((m, m))
-    for k, s in enumerate(supports):
-        sl = slice(2 * k, 2 * k + 2)
-        Kf[sl, sl], Cf[sl, sl] = s.jacobian()
-    return Kf, Cf
-
-
 def _check_all(supports, u: np.ndarray, t: float) -> None:
     """Contact check of every support at stacked displacements u [m] (JournalContact)."""
     for k, s in enumerate(supports):
         s.check(u[2 * k:2 * k + 2], t)
-
-
-def _forces(supports, u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Forces of all supports at displacements u [m] and velocities v [m/s] (stacked)."""
-    return np.concatenate([s.force(u[2 * k:2 * k + 2], v[2 * k:2 * k + 2])
-                           for k, s in enumerate(supports)])
 
 
 _BACKTRACKS = 12
@@ -366,10 +225,10 @@ def _evaluate(supports, u: np.ndarray, good: np.ndarray, u_n, v_n, dt: float
     bore, an unsettled active set), at a point halved back towards ``good``."""
     for _ in range(_BACKTRACKS):
         try:
-            return u, _forces(supports, u, 2.0 / dt * (u - u_n) - v_n)
+            return u, support_forces(supports, u, 2.0 / dt * (u - u_n) - v_n)
         except (InputError, ConvergenceError):
             u = good + 0.5 * (u - good)
-    return u, _forces(supports, u, 2.0 / dt * (u - u_n) - v_n)
+    return u, support_forces(supports, u, 2.0 / dt * (u - u_n) - v_n)
 
 
 @dataclass
@@ -407,7 +266,7 @@ def _newton(step: _Step, supports, u_lin, u_n, v_n, lin: _Linearisation, tol: fl
                                    f"near the iterate ({exc})", res, it, u) from exc
         R = u - u_lin - F @ f
         res = float(np.abs(R).max())
-        Kf, Cf = _blocks(supports)
+        Kf, Cf = support_jacobians(supports)
         du = -np.linalg.solve(step.jacobian(Kf, Cf), R)
         if res <= tol:
             f = f - (Kf + 2.0 / dt * Cf) @ du
@@ -507,8 +366,8 @@ def newmark(mass, damping, stiffness, load: Callable[[float], np.ndarray],
     with one_blas_thread():
         step = _Step(M, D, K, dt, B)
         _check_all(supports, Bt @ q, 0.0)
-        f = _forces(supports, Bt @ q, Bt @ v) if supports else np.zeros(0)
-        lin = _Linearisation(f, *_blocks(supports), np.zeros_like(f))
+        f = support_forces(supports, Bt @ q, Bt @ v) if supports else np.zeros(0)
+        lin = _Linearisation(f, *support_jacobians(supports), np.zeros_like(f))
         a = np.linalg.solve(M, load(0.0) - D @ v - K @ q + B @ f)
         out_q, out_v = np.empty((steps + 1, rec.size)), np.empty((steps + 1, rec.size))
         out_f = np.empty((steps + 1, len(supports), 2))
@@ -548,111 +407,6 @@ def _connectivity(supports, n: int) -> np.ndarray:
 # ----------------------------------------------------------------------------- model
 
 @dataclass(frozen=True, eq=False)
-class StaticEquilibrium:
-    """The rotor at rest in its films under the static loads.
-
-    Attributes
-    ----------
-    deflection : ndarray (n_nodes, 4)
-        (x, y, theta_x, theta_y) of each node [m, rad], from the bearing centre line.
-    position : dict int -> ndarray (2,)
-        Journal position (x, y) at each bearing node [m].
-    eccentricity : dict int -> ndarray (2,)
-        Position / c of each oil-film journal [-].
-    force : dict int -> ndarray (2,)
-        Film force on each journal [N] (the bearing reactions).
-    films : dict int -> FilmCoefficients
-        Stiffness and damping at each bearing, those of the linear option: the derivative
-        of the discrete film force on its static cavitated set (module docstring), or the
-        given coefficients of a FilmCoefficients support.
-    iterations : int
-        Newton iterations on the whole rotor (after the per-bearing equilibria).
-    residual : float
-        max |K q - f_s - B f| / max |f| at the end [-].
-    bush_position : dict int -> ndarray (2,)
-        Position (x, y) of the floating bush at each bearing node on a support [m]; the
-        journal's position in its film (:attr:`position`) is relative to it.
-    """
-
-    deflection: np.ndarray
-    position: dict
-    eccentricity: dict
-    force: dict
-    films: dict
-    iterations: int
-    residual: float
-    bush_position: dict = field(default_factory=dict)
-
-    def to_dict(self) -> dict:
-        """Plain-Python form (SI units) for JSON."""
-        return {"deflection": self.deflection.tolist(),
-                "position": {j: p.tolist() for j, p in self.position.items()},
-                "eccentricity": {j: e.tolist() for j, e in self.eccentricity.items()},
-                "force": {j: f.tolist() for j, f in self.force.items()},
-                "films": {j: f.to_dict() for j, f in self.films.items()},
-                "bush_position": {j: p.tolist() for j, p in self.bush_position.items()},
-                "iterations": self.iterations, "residual": self.residual}
-
-    def plot(self, ax=None, z=None):
-        """Static deflection x and y along the shaft, bearings marked.
-
-        Parameters
-        ----------
-        z : array_like, optional
-            Axial node positions [m]; node numbers on the axis otherwise.
-
-        Returns
-        -------
-        matplotlib.axes.Axes
-        """
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            _, ax = plt.subplots(figsize=(6.5, 3.5))
-        pos = np.arange(self.deflection.shape[0]) if z is None else np.asarray(z) * 1e3
-        ax.plot(pos, self.deflection[:, 1] * 1e6, "k-", marker="o", ms=3, label="y")
-        ax.plot(pos, self.deflection[:, 0] * 1e6, "k--", marker="s", ms=3, mfc="white",
-                label="x")
-        nodes = list(self.position)
-        ax.plot(pos[nodes], [self.deflection[j, 1] * 1e6 for j in nodes], "^", color="0.4",
-                ms=9, ls="none", label="bearings")
-        ax.set_xlabel("node" if z is None else "axial position z [mm]")
-        ax.set_ylabel("static deflection [µm]")
-        ax.legend(fontsize=8)
-        return ax
-
-
-def _check_bearings(rotor: FERotor, bearings) -> dict:
-    if not isinstance(bearings, Mapping) or not bearings:
-        raise InputError("bearings must be a mapping from node to JournalBearing or "
-                         "FilmCoefficients.")
-    out = {}
-    for j in sorted(bearings):
-        b = bearings[j]
-        node = _node(j, rotor.n_nodes, "bearing")
-        if isinstance(b, JournalBearing):
-            if b.is_gas:
-                raise InputError(f"the bearing at node {node} is a gas film; the transient "
-                                 "integration takes oil films (or FilmCoefficients).")
-        elif not isinstance(b, FilmCoefficients):
-            raise InputError(f"the bearing at node {node} must be a JournalBearing or "
-                             f"FilmCoefficients, got {type(b).__name__}.")
-        out[node] = b
-    return out
-
-
-def _check_grid(grid) -> tuple[int, int] | None:
-    if grid is None:
-        return None
-    if (not isinstance(grid, (tuple, list)) or len(grid) != 2
-            or any(isinstance(g, bool) or not isinstance(g, (int, np.integer)) for g in grid)
-            or grid[0] < 12 or grid[1] < 2):
-        raise InputError(f"grid must be (n_theta >= 12, n_z >= 2) integers or None, got "
-                         f"{grid!r}.")
-    return int(grid[0]), int(grid[1])
-
-
-@dataclass(frozen=True, eq=False)
 class TransientModel:
     """An FE rotor on bearings at a constant speed, for time integration.
 
@@ -679,12 +433,16 @@ class TransientModel:
         k_e [N/m] and c_e [N s/m] between each bush and the housing (an O-ring, a squeeze
         film as its coefficients), given with ``bush_mass``.
 
+    Attributes
+    ----------
+    rotor_on_films : RotorOnFilms
+        The rotor on its bearings without the unbalance: structure, films, static
+        equilibrium and linearisation.
+
     Notes
     -----
     With bushes the structure has two more coordinates per bearing, the bush's x and y
-    (after the rotor's), with M = m_b I, K = k_e and C = c_e; a film acts on the journal
-    relative to its bush (connectivity +1 at the journal, -1 at the bush), and its
-    position, eccentricity and contact are those of the journal in the bush.
+    (after the rotor's), see :class:`~stabkit.fe_films.RotorOnFilms`.
 
     Examples
     --------
@@ -703,99 +461,69 @@ class TransientModel:
     bush_mass: float | Mapping | None = None
     support_stiffness: object = None
     support_damping: object = None
+    rotor_on_films: RotorOnFilms = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
-        if not isinstance(self.rotor, FERotor):
-            raise InputError(f"rotor must be an FERotor, got {type(self.rotor).__name__}.")
-        object.__setattr__(self, "speed", _positive("speed", self.speed, "rad/s"))
-        object.__setattr__(self, "bearings", _check_bearings(self.rotor, self.bearings))
-        n = self.rotor.n_dof
-        f = np.zeros(n) if self.static_force is None else np.asarray(self.static_force,
-                                                                     dtype=float)
-        if f.shape != (n,) or not np.all(np.isfinite(f)):
-            raise InputError(f"static force must be a finite vector of length {n} (four "
-                             f"per node), got shape {f.shape}.")
-        object.__setattr__(self, "static_force", f)
+        films = RotorOnFilms(self.rotor, self.speed, self.bearings, self.static_force,
+                             self.grid, self.bush_mass, self.support_stiffness,
+                             self.support_damping)
+        for name in ("speed", "bearings", "static_force", "grid"):
+            object.__setattr__(self, name, getattr(films, name))
+        object.__setattr__(self, "rotor_on_films", films)
         unb = tuple(self.unbalance)
         for u in unb:
             if not isinstance(u, Unbalance):
                 raise InputError(f"unbalance must be Unbalance objects, got "
                                  f"{type(u).__name__}.")
-            _node(u.node, self.rotor.n_nodes, "unbalance")
+            node_index(u.node, self.rotor.n_nodes, "unbalance")
         object.__setattr__(self, "unbalance", unb)
-        object.__setattr__(self, "grid", _check_grid(self.grid))
-        self.bushes                                     # validated here
 
-    @cached_property
+    @property
     def bushes(self) -> dict[int, tuple[float, np.ndarray, np.ndarray]]:
-        """Bearing node -> (m_b [kg], k_e (2, 2) [N/m], c_e (2, 2) [N s/m]) of each bush;
-        empty for rigid housings."""
-        parts = (self.bush_mass, self.support_stiffness, self.support_damping)
-        if all(p is None for p in parts):
-            return {}
-        if any(p is None for p in parts):
-            raise InputError("bush_mass, support_stiffness and support_damping must be "
-                             "given together (or none of them for rigid housings).")
-        nodes = self.bearing_nodes
-        out = {}
-        for j, m, k, c in zip(nodes, *(_per_node(name, v, nodes) for name, v in (
-                ("bush mass", self.bush_mass), ("support stiffness", self.support_stiffness),
-                ("support damping", self.support_damping))), strict=True):
-            out[j] = (_positive("bush mass", m, "kg"), _support_stiffness(k),
-                      _matrix2("support damping", c))
-        return out
+        """Bearing node -> (m_b [kg], k_e (2, 2) [N/m], c_e (2, 2) [N s/m]) of each bush
+        (:attr:`RotorOnFilms.bushes`)."""
+        return self.rotor_on_films.bushes
 
     @property
     def n_coordinates(self) -> int:
         """Coordinates of the structure: the rotor's and two per bush."""
-        return self.rotor.n_dof + 2 * len(self.bushes)
+        return self.rotor_on_films.n_coordinates
 
-    def _bush_dofs(self, node: int) -> slice:
-        k = list(self.bushes).index(node)
-        return slice(self.rotor.n_dof + 2 * k, self.rotor.n_dof + 2 * k + 2)
-
-    @cached_property
+    @property
     def connectivity(self) -> np.ndarray:
-        """B (n_coordinates, 2 n_bearings): a film sees its journal (+1) relative to its
-        bush (-1) and acts on both through B."""
-        B = np.zeros((self.n_coordinates, 2 * len(self.bearings)))
-        for k, j in enumerate(self.bearing_nodes):
-            B[4 * j:4 * j + 2, 2 * k:2 * k + 2] = np.eye(2)
-            if j in self.bushes:
-                B[self._bush_dofs(j), 2 * k:2 * k + 2] = -np.eye(2)
-        return B
+        """B (n_coordinates, 2 n_bearings) (:attr:`RotorOnFilms.connectivity`)."""
+        return self.rotor_on_films.connectivity
 
     @property
     def bearing_nodes(self) -> tuple[int, ...]:
         """Nodes of the bearings, in increasing order."""
-        return tuple(self.bearings)
+        return self.rotor_on_films.bearing_nodes
 
-    @cached_property
+    @property
     def problems(self) -> dict[int, ReynoldsProblem]:
-        """Reynolds problem of each oil bearing at the speed, on :attr:`grid`."""
-        out = {}
-        for j, b in self.bearings.items():
-            if isinstance(b, JournalBearing):
-                if self.grid is not None:
-                    b = dataclasses.replace(b, grid=self.grid, _problems={})
-                out[j] = b.film(self.speed)
-        return out
+        """Reynolds problem of each oil bearing at the speed (:attr:`RotorOnFilms.problems`)."""
+        return self.rotor_on_films.problems
 
-    @cached_property
+    @property
     def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(M, C + Omega G, K) of the rotor, with the bushes on their supports."""
-        m = self.rotor.assemble()
-        M, D, K = m.M, m.C + self.speed * m.G, m.K
-        if not self.bushes:
-            return M, D, K
-        pad = [(0, 2 * len(self.bushes))] * 2
-        M, D, K = (np.pad(a, pad) for a in (M, D, K))
-        for j, (mb, ke, ce) in self.bushes.items():
-            b = self._bush_dofs(j)
-            M[b, b] += mb * np.eye(2)
-            K[b, b] += ke
-            D[b, b] += ce
-        return M, D, K
+        return self.rotor_on_films.matrices
+
+    def equilibrium(self) -> StaticEquilibrium:
+        """Static equilibrium under :attr:`static_force` (computed once)."""
+        return self.rotor_on_films.equilibrium()
+
+    def linear_bearings(self) -> list[LinearBearing]:
+        """The films' eight coefficients at the static equilibrium, as LinearBearings."""
+        return self.rotor_on_films.linear_bearings()
+
+    def modes(self) -> FEModes:
+        """Modes of the linear model (:meth:`RotorOnFilms.modes`)."""
+        return self.rotor_on_films.modes()
+
+    def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
+        """Fresh supports of the bearings (:meth:`RotorOnFilms.supports`)."""
+        return self.rotor_on_films.supports(linear, contact_limit)
 
     @cached_property
     def unbalance_force(self) -> np.ndarray:
@@ -810,19 +538,6 @@ class TransientModel:
         bushes)."""
         f = self.static_force + (self.unbalance_force * np.exp(1j * self.speed * t)).real
         return np.pad(f, (0, 2 * len(self.bushes))) if self.bushes else f
-
-    def equilibrium(self) -> StaticEquilibrium:
-        """Static equilibrium under :attr:`static_force` (computed once)."""
-        return self._equilibrium
-
-    @cached_property
-    def _equilibrium(self) -> StaticEquilibrium:
-        with one_blas_thread():
-            return _static_equilibrium(self)
-
-    def linear_bearings(self) -> list[LinearBearing]:
-        """The films' eight coefficients at the static equilibrium, as LinearBearings."""
-        return [LinearBearing.from_film(j, f) for j, f in self.equilibrium().films.items()]
 
     def harmonic_response(self, frequency: float | None = None) -> np.ndarray:
         """Steady unbalance response of the linear model about the equilibrium,
@@ -839,45 +554,12 @@ class TransientModel:
         """
         return self._response(frequency)[:self.rotor.n_dof].reshape(-1, 4)
 
-    @cached_property
-    def _linear_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(M, D + B C_f B^T, K + B K_f B^T): the structure on the films' eight
-        coefficients at the equilibrium."""
-        M, D, K = self.matrices
-        B = self.connectivity
-        films = [self.equilibrium().films[j] for j in self.bearing_nodes]
-        Kf, Cf = (sla.block_diag(*(getattr(f, a) for f in films)) for a in ("K", "C"))
-        return M, D + B @ Cf @ B.T, K + B @ Kf @ B.T
-
     def _response(self, frequency: float | None = None) -> np.ndarray:
         """The unbalance response of every coordinate, bushes included (complex)."""
         w = self.speed if frequency is None else frequency
-        M, D, K = self._linear_matrices
+        M, D, K = self.rotor_on_films.linear_matrices
         F = np.pad(self.unbalance_force, (0, self.n_coordinates - self.rotor.n_dof))
         return np.linalg.solve(K + 1j * w * D - w**2 * M, F)
-
-    def modes(self) -> FEModes:
-        """Modes of the linear model: the rotor (and its bushes on their supports) on the
-        films' eight coefficients at the equilibrium (:func:`stabkit.fe.structure_modes`;
-        without bushes the same as :meth:`FERotor.modes` on :meth:`linear_bearings`)."""
-        return structure_modes(self.rotor, self.speed, *self._linear_matrices,
-                               bearing_nodes=self.bearing_nodes)
-
-    def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
-        """Fresh supports of the bearings: FilmSupport (oil, nonlinear) or LinearSupport
-        (linear option, FilmCoefficients), a FilmSupport with its contact limit [m]
-        (CONTACT_LIMIT times its clearance by default)."""
-        out = []
-        eq = self.equilibrium() if linear else None
-        for j, b in self.bearings.items():
-            if isinstance(b, FilmCoefficients):
-                out.append(LinearSupport(j, b.K, b.C))
-            elif linear:
-                f = eq.films[j]
-                out.append(LinearSupport(j, f.K, f.C, eq.force[j], eq.position[j]))
-            else:
-                out.append(FilmSupport(j, self.problems[j], contact_limit))
-        return out
 
     def harmonic_start(self, steps_per_revolution: int) -> tuple[np.ndarray, np.ndarray]:
         """Displacement from the equilibrium and velocity at t = 0 on the steady unbalance
@@ -1060,71 +742,6 @@ def _steps_needed(harmonic: int, tol: float) -> int:
     return n
 
 
-def _static_equilibrium(model: TransientModel) -> StaticEquilibrium:
-    """Per-bearing equilibria under the pinned-rotor reactions, then Newton on the rotor
-    (and the bushes on their supports)."""
-    rotor, f_rotor = model.rotor, model.static_force
-    K = model.matrices[2]
-    n = rotor.n_dof
-    nodes = model.bearing_nodes
-    dofs = np.array([4 * j + k for j in nodes for k in (0, 1)])
-    reactions = np.zeros(dofs.size)
-    if np.any(f_rotor):
-        q_pin = rotor.static_deflection(f_rotor, pinned=nodes).ravel()
-        reactions = (K[:n, :n] @ q_pin - f_rotor)[dofs]
-    supports = model.supports(linear=False)
-    u = np.concatenate([_start_position(model, j, reactions[2 * k:2 * k + 2])
-                        for k, j in enumerate(nodes)])
-    B = model.connectivity
-    f = np.pad(f_rotor, (0, model.n_coordinates - n))
-    fb = _static_forces(supports, u)
-    Kf = _blocks(supports)[0]
-    q = np.linalg.solve(K + B @ Kf @ B.T, f + B @ (fb + Kf @ u))
-    scale = max(np.abs(f).max(), 1.0)
-    for it in range(1, 31):
-        u = B.T @ q
-        fb = _static_forces(supports, u)
-        R = f + B @ fb - K @ q
-        res = float(np.abs(R).max() / scale)
-        if res <= 1e-10:
-            break
-        q = q + np.linalg.solve(K + B @ _blocks(supports)[0] @ B.T, R)
-    else:
-        raise ConvergenceError("static equilibrium of the rotor in its films did not "
-                               "converge", res, 30, q)
-    films, ecc, pos, force = {}, {}, {}, {}
-    for k, j in enumerate(nodes):
-        pos[j], force[j] = u[2 * k:2 * k + 2].copy(), fb[2 * k:2 * k + 2].copy()
-        b = model.bearings[j]
-        if isinstance(b, FilmCoefficients):
-            films[j] = b
-            continue
-        c = b.geometry.clearance
-        ecc[j] = pos[j] / c
-        _, Kj, Cj = coefficients_at(model.problems[j], *ecc[j], boundary=False)
-        films[j] = FilmCoefficients(Kj, Cj, speed=model.speed)
-    bush = {j: q[model._bush_dofs(j)].copy() for j in model.bushes}
-    return StaticEquilibrium(q[:n].reshape(-1, 4), pos, ecc, force, films, it - 1, res,
-                             bush)
-
-
-def _static_forces(supports, u: np.ndarray) -> np.ndarray:
-    try:
-        return _forces(supports, u, np.zeros_like(u))
-    except InputError as exc:
-        raise ConvergenceError(f"static equilibrium: no film solution at the iterate "
-                               f"({exc})", np.inf, 0, u) from exc
-
-
-def _start_position(model: TransientModel, node: int, reaction: np.ndarray) -> np.ndarray:
-    """Journal position [m] at which its film alone carries the pinned-rotor reaction."""
-    b = model.bearings[node]
-    if isinstance(b, FilmCoefficients) or not np.any(reaction):
-        return np.zeros(2)
-    eq = equilibrium(model.problems[node], -reaction)
-    return eq.eccentricity * b.geometry.clearance
-
-
 def _boundary(geometry: BearingGeometry, points: int = 360) -> np.ndarray:
     """Journal-centre positions at which the journal touches the bore (k, 2) [m]."""
     phi = np.linspace(0.0, 2 * np.pi, points, endpoint=False)
@@ -1240,7 +857,7 @@ class TransientResult:
             With the bore's contact outline at an oil-bearing node (for the motion in the
             bore: not for the absolute orbit of a journal in a bush).
         """
-        j = _node(node, self.model.rotor.n_nodes, "orbit")
+        j = node_index(node, self.model.rotor.n_nodes, "orbit")
         s = self._window(revolutions)
         x, y = self.displacement[s, j, 0], self.displacement[s, j, 1]
         boundary = self._boundary(j)
@@ -1299,7 +916,7 @@ class TransientResult:
 
         if ax is None:
             _, ax = plt.subplots(figsize=(7, 3.5))
-        j = self.model.bearing_nodes[0] if node is None else _node(
+        j = self.model.bearing_nodes[0] if node is None else node_index(
             node, self.model.rotor.n_nodes, "plot")
         ax.plot(self.time, self.displacement[:, j, 0] * 1e6, "k-", lw=0.8, label="x")
         ax.plot(self.time, self.displacement[:, j, 1] * 1e6, "--", color="0.45", lw=0.8,

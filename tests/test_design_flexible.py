@@ -12,7 +12,8 @@ from stabkit.design import NonlinearCheckSettings, load_design, parse_design
 from stabkit.errors import InputError
 from stabkit.examples import viana2022
 from stabkit.fe import Shaft
-from stabkit.transient import TRANSIENT_GRID, TransientModel
+from stabkit.fe_films import TRANSIENT_GRID
+from stabkit.transient import TransientModel
 
 EXAMPLES = files("stabkit.examples")
 

@@ -31,10 +31,10 @@ from stabkit.fe import (
     Shaft,
     beam_element,
     cowper_shear_coefficient,
-    fe_rotor_bearing_model,
-    fe_rotor_model,
 )
-from stabkit.rotor import RigidRotor, two_bearing_model
+from stabkit.fe_modes import fe_campbell, fe_rotor_modes
+from stabkit.models import fe_rotor_bearing_model, fe_rotor_model, two_bearing_model
+from stabkit.rotor import RigidRotor
 
 MAT = Material(2.0e11, 7800.0, poisson_ratio=0.3)
 RPM = np.pi / 30
@@ -134,7 +134,7 @@ def test_friswell_example_5_9_1(rpm, expected):
     """Natural frequencies [rad/s] of Example 5.9.1 (values of ross/tests/test_examples.py,
     rounded to 0.01 rad/s, hence rtol 1e-4)."""
     rotor, bearings = friswell_two_disks()
-    modes = rotor.modes(rpm * RPM, bearings)
+    modes = fe_rotor_modes(rotor, rpm * RPM, bearings)
     np.testing.assert_allclose(frequencies(modes)[:6], expected, rtol=1e-4)
     if rpm:
         assert [m.mode.whirl for m in modes.modes[:6]] == ["backward", "forward"] * 3
@@ -149,7 +149,8 @@ def test_friswell_example_5_9_9_overhung_rotor(rpm, expected):
     0 and 1 m (nodes 0 and 4); strong gyroscopic splitting."""
     rotor = FERotor.uniform(1.5, 0.05, 6, disks=[Disk.from_geometry(6, 0.35, 0.07, 0.05)])
     bearings = [LinearBearing(0, 10e6), LinearBearing(4, 10e6)]
-    np.testing.assert_allclose(frequencies(rotor.modes(rpm * RPM, bearings))[:6], expected,
+    np.testing.assert_allclose(frequencies(fe_rotor_modes(rotor, rpm * RPM, bearings))[:6],
+                               expected,
                                rtol=1e-4)
 
 
@@ -163,7 +164,7 @@ def test_friswell_example_5_9_5_damped_bearings(rpm, wn, wd):
     """Example 5.9.5: Example 5.9.1 with 3 kN s/m bearing damping; natural and damped
     frequencies [Hz] to 0.01 Hz."""
     rotor, bearings = friswell_two_disks(3e3)
-    modes = rotor.modes(rpm * RPM, bearings).modes[:6]
+    modes = fe_rotor_modes(rotor, rpm * RPM, bearings).modes[:6]
     np.testing.assert_allclose([m.mode.natural_freq / (2 * np.pi) for m in modes], wn,
                                rtol=5e-4)
     np.testing.assert_allclose([m.frequency for m in modes], wd, rtol=5e-4)
@@ -181,7 +182,7 @@ def test_pinned_euler_bernoulli_shaft_and_h4_convergence():
     for n in (4, 8, 16):
         rotor = FERotor.uniform(L, d, n, material=MAT, shear_deformation=False,
                                 rotary_inertia=False)
-        f = frequencies(rotor.modes(0.0, pinned=(0, n)))[0:6:2]
+        f = frequencies(fe_rotor_modes(rotor, 0.0, pinned=(0, n)))[0:6:2]
         errors.append(f / exact - 1)
     assert np.all(np.abs(errors[-1]) < 1e-4)             # 16 elements: within 0.01 %
     assert np.all(np.asarray(errors) > 0)                # consistent mass: from above
@@ -199,7 +200,7 @@ def test_free_free_euler_bernoulli_shaft_and_h4_convergence():
     for n in (4, 8, 16):
         rotor = FERotor.uniform(L, d, n, material=MAT, shear_deformation=False,
                                 rotary_inertia=False)
-        modes = rotor.modes()
+        modes = fe_rotor_modes(rotor)
         rigid = [m for m in modes.modes if m.mode.natural_freq < 1e-4 * exact[0]]
         assert len(rigid) >= 4
         errors.append(frequencies(modes)[[0, 2]] / exact - 1)
@@ -236,7 +237,8 @@ def test_thick_timoshenko_shaft_closed_form_and_convergence():
     assert exact[0] < 0.97 * eb[0] and exact[1] < 0.9 * eb[1]
     errors = []
     for n in (4, 8, 16):
-        f = frequencies(FERotor.uniform(L, d, n, material=MAT).modes(0.0, pinned=(0, n)))
+        f = frequencies(fe_rotor_modes(FERotor.uniform(L, d, n, material=MAT), 0.0,
+                                       pinned=(0, n)))
         errors.append(f[[0, 2]] / exact - 1)
     assert abs(errors[-1][0]) < 2e-4 and abs(errors[-1][1]) < 2e-3
     np.testing.assert_allclose(order([e[0] for e in errors]), 2.0, atol=0.15)
@@ -247,7 +249,7 @@ def test_slender_timoshenko_shaft_is_euler_bernoulli():
     L, d, n = 2.0, 0.02, 16
     A, I = section(d)
     eb = (np.pi / L) ** 2 * np.sqrt(STEEL.youngs_modulus * I / (STEEL.density * A))
-    f = frequencies(FERotor.uniform(L, d, n).modes(0.0, pinned=(0, n)))[0]
+    f = frequencies(fe_rotor_modes(FERotor.uniform(L, d, n), 0.0, pinned=(0, n)))[0]
     assert f == pytest.approx(timoshenko_pinned(1, L, d, STEEL)[0], rel=1e-5)
     assert 0 < 1 - f / eb < 2e-4
 
@@ -257,7 +259,7 @@ def test_spinning_timoshenko_shaft_forward_and_backward_whirl(speed):
     """The gyroscopic matrix: forward whirl stiffens, backward softens, as the closed form
     (16 elements: first mode within 0.05 %, second within 0.25 %, the h^2 shear error)."""
     L, d, n = 1.0, 0.2, 16
-    modes = FERotor.uniform(L, d, n, material=MAT).modes(speed, pinned=(0, n))
+    modes = fe_rotor_modes(FERotor.uniform(L, d, n, material=MAT), speed, pinned=(0, n))
     fwd, bwd = frequencies(modes, "forward"), frequencies(modes, "backward")
     for mode, tol in ((1, 5e-4), (2, 2.5e-3)):
         f_ref, b_ref = timoshenko_pinned(mode, L, d, MAT, speed)
@@ -279,7 +281,7 @@ def test_overhung_disk_gyroscopic_closed_form():
     p = (np.poly1d([-m, 0, k[0, 0]]) * np.poly1d([-idia, ip * speed, k[1, 1]])
          - k[0, 1] ** 2)
     r = np.sort(p.roots.real)
-    modes = rotor.modes(speed, clamped=(0,))
+    modes = fe_rotor_modes(rotor, speed, clamped=(0,))
     np.testing.assert_allclose(np.sort(frequencies(modes, "forward"))[:2], r[r > 0],
                                rtol=1e-6)
     np.testing.assert_allclose(np.sort(frequencies(modes, "backward"))[:2],
@@ -290,7 +292,7 @@ def test_rayleigh_damping_ratio():
     """C = alpha M + beta K: zeta = alpha / (2 w) + beta w / 2 for every mode at rest."""
     alpha, beta, n = 2.0, 2e-6, 8
     rotor = FERotor.uniform(1.0, 0.03, n, alpha=alpha, beta=beta)
-    for mode in rotor.modes(0.0, pinned=(0, n)).modes[:6]:
+    for mode in fe_rotor_modes(rotor, 0.0, pinned=(0, n)).modes[:6]:
         w = mode.mode.natural_freq
         assert mode.mode.damping_ratio == pytest.approx(alpha / (2 * w) + beta * w / 2,
                                                         rel=1e-8)
@@ -475,17 +477,18 @@ def test_paper_rotor_first_critical_speed_is_of_the_order_of_37_hz():
     pinned at nodes 2 and 16 (paper nodes 3 and 17 if those count from 1) has it at
     about 44 Hz (the paper's bearings are not rigid)."""
     rotor = paper_rotor()
-    campbell = rotor.campbell(np.linspace(0.0, 2 * np.pi * 80, 17), pinned=(2, 16), count=4)
+    campbell = fe_campbell(rotor, np.linspace(0.0, 2 * np.pi * 80, 17), pinned=(2, 16),
+                           count=4)
     crit = campbell.critical_speeds() / (2 * np.pi)
     assert crit.size == 1 and 30 < crit[0] < 55
     # at the critical speed the forward mode's frequency equals the speed
-    modes = rotor.modes(crit[0] * 2 * np.pi, pinned=(2, 16))
+    modes = fe_rotor_modes(rotor, crit[0] * 2 * np.pi, pinned=(2, 16))
     assert frequencies(modes, "forward")[0] / (2 * np.pi) == pytest.approx(crit[0], rel=2e-3)
 
 
 def test_campbell_forward_rises_backward_falls():
     rotor, bearings = friswell_two_disks()
-    c = rotor.campbell(np.linspace(0, 4000 * RPM, 5), bearings, count=4)
+    c = fe_campbell(rotor, np.linspace(0, 4000 * RPM, 5), bearings, count=4)
     f = c.frequencies
     assert f.shape == (5, 4)
     assert c.whirl[-1].tolist() == ["backward", "forward", "backward", "forward"]
@@ -498,7 +501,7 @@ def test_campbell_forward_rises_backward_falls():
 
 def test_modes_plot_and_dict():
     rotor, bearings = friswell_two_disks()
-    modes = rotor.modes(4000 * RPM, bearings)
+    modes = fe_rotor_modes(rotor, 4000 * RPM, bearings)
     m = modes.modes[0]
     assert m.shape.shape == (7, 4)
     assert np.abs(m.shape[:, :2]).max() == pytest.approx(1.0)
@@ -506,7 +509,7 @@ def test_modes_plot_and_dict():
     ax = modes.plot(count=3)
     assert len(ax.lines) >= 3 and "[mm]" in ax.get_xlabel()
     assert modes.to_dict()["bearing_nodes"] == [0, 6]
-    assert FERotor.uniform(1.0, 0.02, 4).modes().plot().get_legend() is not None
+    assert fe_rotor_modes(FERotor.uniform(1.0, 0.02, 4)).plot().get_legend() is not None
 
 
 # --- input errors ------------------------------------------------------------------------
@@ -515,7 +518,7 @@ def test_bearing_at_missing_node():
     rotor = paper_rotor()
     message = "bearing at node 19, which does not exist: the rotor has nodes 0 to 18"
     with pytest.raises(InputError, match=message):
-        rotor.modes(0.0, [LinearBearing(19, 1e6)])
+        fe_rotor_modes(rotor, 0.0, [LinearBearing(19, 1e6)])
     film = FilmCoefficients.isotropic(1e6, 0.0, 100.0)
     with pytest.raises(InputError, match=message):
         fe_rotor_bearing_model(rotor, 0.0, {2: film, 19: film})
@@ -524,9 +527,9 @@ def test_bearing_at_missing_node():
     with pytest.raises(InputError, match="disk at node 7, which does not exist"):
         FERotor.uniform(1.0, 0.02, 6, disks=[Disk(7, 1.0, 0.01, 0.01)])
     with pytest.raises(InputError, match="pinned at node -1"):
-        rotor.modes(0.0, pinned=(-1,))
+        fe_rotor_modes(rotor, 0.0, pinned=(-1,))
     with pytest.raises(InputError, match="must be an integer node index"):
-        rotor.modes(0.0, [LinearBearing(2.5, 1e6)])
+        fe_rotor_modes(rotor, 0.0, [LinearBearing(2.5, 1e6)])
 
 
 def test_film_with_a_negative_direct_stiffness_is_a_bearing():
@@ -537,7 +540,8 @@ def test_film_with_a_negative_direct_stiffness_is_a_bearing():
     C = np.array([[2e4, 1e3], [1e3, 3e4]])
     rotor = FERotor.uniform(0.3, 0.03, 4)
     speed = 100.0
-    modes = rotor.modes(speed, [LinearBearing(0, K, C), LinearBearing(4, 1e7, 1e3)])
+    modes = fe_rotor_modes(rotor, speed,
+                           [LinearBearing(0, K, C), LinearBearing(4, 1e7, 1e3)])
     m = rotor.assemble()
     Kt, Ct = m.K.copy(), m.C + speed * m.G
     Kt[:2, :2] += K
@@ -587,8 +591,8 @@ def test_bad_model_input():
     with pytest.raises(InputError, match="do not hold the rotor"):
         rotor.static_deflection(rotor.gravity_force())
     with pytest.raises(InputError, match="speed must be a finite number"):
-        rotor.modes(np.nan)
+        fe_rotor_modes(rotor, np.nan)
     with pytest.raises(InputError, match="force must be a finite vector of length 76"):
         rotor.harmonic_response(np.zeros(10), 100.0)
     with pytest.raises(InputError, match="speeds must be at least two"):
-        rotor.campbell([100.0, 50.0])
+        fe_campbell(rotor, [100.0, 50.0])

@@ -97,7 +97,7 @@ def test_an_unstable_linear_model_does_not_hold():
 
     import numpy as np
 
-    from stabkit.fe import fe_rotor_bearing_model
+    from stabkit.models import fe_rotor_bearing_model
 
     model = short_model(unbalance=1e-6)
     p = check_speed(model, 0.03, **{**RUN, "revolutions": 1})

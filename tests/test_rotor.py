@@ -6,13 +6,9 @@ from helpers import match
 
 from stabkit import FilmCoefficients, InputError, RotorBearingSystem
 from stabkit.film.impedance import RationalImpedance
-from stabkit.rotor import (
-    RigidRotor,
-    RigidRotorSystem,
-    rigid_rotor_block,
-    rigid_rotor_modes,
-    two_bearing_model,
-)
+from stabkit.models import rigid_rotor_block, two_bearing_model
+from stabkit.rigid_modes import RigidRotorSystem, rigid_rotor_modes
+from stabkit.rotor import RigidRotor
 
 FILM = FilmCoefficients.isotropic(0.47e6, 0.08e6, 3.0)
 SUPPORT = {"bush_mass": 0.74e-3, "support_stiffness": 0.04e6, "support_damping": 17.0}

@@ -18,17 +18,11 @@ from stabkit import (
 )
 from stabkit.errors import JournalContact
 from stabkit.examples import viana2022
-from stabkit.fe import Disk, FERotor
+from stabkit.fe import Disk, FERotor, Unbalance
+from stabkit.fe_films import CONTACT_LIMIT, LinearSupport
 from stabkit.film.incompressible import equilibrium, minimum_film_thickness
 from stabkit.spectrum import plot_comparison
-from stabkit.transient import (
-    CONTACT_LIMIT,
-    LinearSupport,
-    TransientModel,
-    Unbalance,
-    frequency_error,
-    newmark,
-)
+from stabkit.transient import TransientModel, frequency_error, newmark
 
 
 def short_rotor():
@@ -389,7 +383,7 @@ def test_bush_equilibrium_and_response_against_the_python_control_model():
     (fe_rotor_bearing_model) at the journals, the disk and the bushes."""
     import control as ct
 
-    from stabkit.fe import fe_rotor_bearing_model
+    from stabkit.models import fe_rotor_bearing_model
 
     model = bush_model()
     eq = model.equilibrium()
@@ -413,7 +407,7 @@ def test_bush_equilibrium_and_response_against_the_python_control_model():
     for j in (0, 3, 6):
         np.testing.assert_allclose(Q[j, :2], [out[f"x_{j}"], out[f"y_{j}"]], rtol=1e-8)
     for j in (0, 6):
-        np.testing.assert_allclose(full[model._bush_dofs(j)], [out[f"xb_{j}"], out[f"yb_{j}"]],
+        np.testing.assert_allclose(full[model.rotor_on_films.bush_dofs(j)], [out[f"xb_{j}"], out[f"yb_{j}"]],
                                    rtol=1e-8)
 
 

@@ -36,11 +36,11 @@ import numpy as np
 
 from ..bearing import JournalBearing
 from ..errors import InputError
-from ..fe import Disk, FERotor, Material, Shaft
+from ..fe import Disk, FERotor, Material, Shaft, Unbalance
 from ..film.geometry import BearingGeometry
 from ..fluids import Oil
-from ..fe import Unbalance
-from ..transient import TRANSIENT_GRID, TransientModel
+from ..fe_films import TRANSIENT_GRID
+from ..transient import TransientModel
 
 __all__ = ["BEARING_NODES", "DISK_NODE", "NODES", "OIL", "STEEL_1020", "UNBALANCE",
            "bearing", "journal_sleeve", "model", "rotor", "static_force"]
@@ -115,7 +115,7 @@ def model(kind: str = "elliptical", preload: float = 0.25, speed_hz: float = 35.
     speed_hz : float
         Shaft speed [Hz] (15, 30, 35, 45 and 60 Hz in the paper).
     grid : (int, int) or None
-        Film grid of the transient (:data:`~stabkit.transient.TRANSIENT_GRID`).
+        Film grid of the transient (:data:`~stabkit.fe_films.TRANSIENT_GRID`).
     """
     r = rotor()
     b = bearing(kind, preload)

@@ -1,18 +1,15 @@
-"""python-control state-space models of the rotor, fluid film, bearing bush and support.
+"""The rotor mass on one bearing: rigidly mounted, or on a bush and a flexible support.
 
-Each physical element is a :class:`control.StateSpace` block with named states, inputs and
-outputs; :func:`control.interconnect` joins them by those names into
+:func:`control.interconnect` joins the blocks of :mod:`stabkit.models.blocks` by their
+signal names into
 
 * the rigidly supported rotor (seed paper eqs. 2 and 4): rotor mass on the film, and
 * the rotor on a flexible, damped support (seed eq. 14): rotor mass, film, bush mass and
   support in series, film -> bush -> support -> ground.
 
-Signals (SI units): displacements ``x``, ``y`` [m], velocities ``vx``, ``vy`` [m/s],
-forces ``Fx``, ``Fy`` [N]. The film force on the journal is f = -K q - C q_dot with q the
-journal motion relative to the bush (:mod:`stabkit.film.coefficients`); the bush receives the
-opposite force. The interconnected models take the external force on the rotor
-(``Fx_ext``, ``Fy_ext``, e.g. unbalance) as input and give the rotor and bush displacements
-as outputs, so frequency responses come out of the same model as the eigenvalues.
+The interconnected models take the external force on the rotor (``Fx_ext``, ``Fy_ext``,
+e.g. unbalance) as input and give the rotor and bush displacements as outputs, so frequency
+responses come out of the same model as the eigenvalues.
 
 References
 ----------
@@ -29,226 +26,18 @@ from dataclasses import dataclass, replace
 import control as ct
 import numpy as np
 
-from .errors import InputError
-from .errors import positive as _positive
-from .film.coefficients import FilmCoefficients
-from .film.impedance import RationalImpedance
+from ..errors import InputError, matrix2
+from ..errors import positive as _positive
+from ..film.coefficients import FilmCoefficients
+from ..film.impedance import RationalImpedance
+from ..support import support_stiffness_matrix
+from .blocks import (MOTION, any_film_block, bush_block, bush_links, link, rotor_block,
+                     support_block)
 
-__all__ = [
-    "rotor_block", "film_block", "impedance_film_block", "bush_block", "support_block",
-    "rigid_support_model", "flexible_support_model",
-    "RotorBearingSystem", "DimensionlessGroups",
-]
+__all__ = ["rigid_support_model", "flexible_support_model", "RotorBearingSystem",
+           "DimensionlessGroups"]
 
-_XY = ("x", "y")
-
-
-def _matrix2(name: str, value, nonnegative_diagonal: bool = True) -> np.ndarray:
-    """A 2x2 matrix from a scalar (isotropic) or a 2x2 array_like."""
-    a = np.asarray(value, dtype=float)
-    if a.ndim == 0:
-        a = a * np.eye(2)
-    if a.shape != (2, 2):
-        raise InputError(f"{name} must be a number or a 2x2 matrix, got shape {a.shape}.")
-    if not np.all(np.isfinite(a)):
-        raise InputError(f"{name} must be finite, got {a.tolist()}.")
-    if nonnegative_diagonal and np.any(np.diag(a) < 0):
-        raise InputError(f"{name} must have a non-negative diagonal, got {a.tolist()}.")
-    return a
-
-
-#: Stiffest support accepted [N/m]: a 100 mm steel cube in compression, E A / L = 2e10 N/m,
-#: is five times softer; anything stiffer is a rigid mount (leave the bush out).
-MAX_SUPPORT_STIFFNESS = 1e11
-
-
-def _support_stiffness(value) -> np.ndarray:
-    k = _matrix2("support stiffness", value)
-    if np.abs(k).max() > MAX_SUPPORT_STIFFNESS:
-        raise InputError(f"support stiffness {np.abs(k).max():.3g} N/m is stiffer than any "
-                         f"physical support (at most {MAX_SUPPORT_STIFFNESS:.0e} N/m); for a "
-                         "rigid mount leave out the bush and support.")
-    return k
-
-
-def _mass_block(mass: float, name: str, force_inputs: list[str]) -> ct.StateSpace:
-    """Point mass moving in x and y, driven by the sum of its force inputs."""
-    n_in = len(force_inputs)
-    A = np.zeros((4, 4))
-    A[0, 2] = A[1, 3] = 1.0
-    B = np.zeros((4, 2 * n_in))
-    for k in range(n_in):
-        B[2, 2 * k] = B[3, 2 * k + 1] = 1.0 / mass
-    inputs = [f"F{d}_{src}" for src in force_inputs for d in _XY]
-    return ct.ss(A, B, np.eye(4), np.zeros((4, 2 * n_in)), name=name,
-                 states=["x", "y", "vx", "vy"], inputs=inputs,
-                 outputs=["x", "y", "vx", "vy"])
-
-
-def rotor_block(mass: float, name: str = "rotor") -> ct.StateSpace:
-    """Rotor mass carried by one bearing, seed eqs. 2 and 14a-b.
-
-    Parameters
-    ----------
-    mass : float
-        Rotor mass per bearing m [kg].
-    name : str
-        Block name.
-
-    Returns
-    -------
-    control.StateSpace
-        States ``x, y, vx, vy``; inputs ``Fx_film, Fy_film`` (film force on the journal)
-        and ``Fx_ext, Fy_ext`` (external force, e.g. unbalance) [N]; outputs the states.
-    """
-    return _mass_block(_positive("rotor mass", mass), name, ["film", "ext"])
-
-
-def bush_block(mass: float, name: str = "bush") -> ct.StateSpace:
-    """Floating bearing bush, seed eq. 14c-d.
-
-    Parameters
-    ----------
-    mass : float
-        Bush mass m_b [kg].
-    name : str
-        Block name.
-
-    Returns
-    -------
-    control.StateSpace
-        States ``x, y, vx, vy`` (absolute bush motion x_b, y_b); inputs ``Fx_film, Fy_film``
-        (film reaction on the bush) and ``Fx_support, Fy_support`` [N]; outputs the states.
-    """
-    return _mass_block(_positive("bush mass", mass), name, ["film", "support"])
-
-
-def film_block(film: FilmCoefficients, relative: bool = True,
-               name: str = "film") -> ct.StateSpace:
-    """Fluid film as a static block: forces from relative displacement and velocity.
-
-    Parameters
-    ----------
-    film : FilmCoefficients
-        Stiffness K [N/m] and damping C [N s/m], any anisotropic 2x2 pair.
-    relative : bool
-        If True the film sits between journal and bush (inputs of both); if False the bush is
-        rigidly mounted and only the journal motion enters.
-    name : str
-        Block name.
-
-    Returns
-    -------
-    control.StateSpace
-        No states. Inputs ``x, y, vx, vy`` of the journal (and ``xb, yb, vxb, vyb`` of the
-        bush when ``relative``); outputs ``Fx, Fy`` on the journal and, when ``relative``,
-        ``Fbx, Fby`` = -(Fx, Fy) on the bush [N].
-    """
-    KC = np.hstack([film.K, film.C])          # f = -[K C] [q; q_dot]
-    inputs = ["x", "y", "vx", "vy"]
-    outputs = ["Fx", "Fy"]
-    if relative:
-        D = np.vstack([np.hstack([-KC, KC]), np.hstack([KC, -KC])])
-        inputs += ["xb", "yb", "vxb", "vyb"]
-        outputs += ["Fbx", "Fby"]
-    else:
-        D = -KC
-    return ct.ss(np.zeros((0, 0)), np.zeros((0, D.shape[1])), np.zeros((D.shape[0], 0)), D,
-                 name=name, inputs=inputs, outputs=outputs)
-
-
-def impedance_film_block(film: RationalImpedance, relative: bool = True,
-                         name: str = "film") -> ct.StateSpace:
-    """Frequency-dependent film (a fitted rational impedance) as a dynamic block.
-
-    Same signals as :func:`film_block`; the states are those of the Maxwell elements
-    (:meth:`RationalImpedance.state_space`), so eigenvalues hold at every frequency.
-
-    Parameters
-    ----------
-    film : RationalImpedance
-        Fitted impedance Z(s) of the film [N/m].
-    relative : bool
-        Film between journal and bush (True) or on a rigid mount (False).
-    name : str
-        Block name.
-    """
-    Am, Bm, Cm, Dm = film.state_space()
-    n = Am.shape[0]
-    inputs = ["x", "y", "vx", "vy"] + (["xb", "yb", "vxb", "vyb"] if relative else [])
-    # q = (x - xb, y - yb); velocities are not needed by the model
-    Q = np.zeros((2, len(inputs)))
-    Q[:, :2] = np.eye(2)
-    if relative:
-        Q[:, 4:6] = -np.eye(2)
-    B = Bm @ Q
-    C = Cm if n else np.zeros((2, 0))
-    D = Dm @ Q
-    outputs = ["Fx", "Fy"]
-    if relative:
-        C = np.vstack([C, -C])
-        D = np.vstack([D, -D])
-        outputs += ["Fbx", "Fby"]
-    return ct.ss(Am, B, C, D, name=name, inputs=inputs, outputs=outputs,
-                 states=[f"v{k // 2}{'xy'[k % 2]}" for k in range(n)])
-
-
-def support_block(stiffness, damping, name: str = "support") -> ct.StateSpace:
-    """Support of the bush on ground (O-rings, squeeze film), seed eq. 14c-d.
-
-    Parameters
-    ----------
-    stiffness : float, array_like (2, 2) or RationalImpedance
-        Support stiffness k_e [N/m], a number for an isotropic support, or a
-        frequency-dependent one (an elastomer's fitted complex stiffness, see
-        :meth:`stabkit.support.Elastomer.state_space_model`), whose states join the model.
-    damping : float or array_like (2, 2)
-        Support damping c_e in parallel (e.g. the squeeze film) [N s/m].
-    name : str
-        Block name.
-
-    Returns
-    -------
-    control.StateSpace
-        Inputs ``x, y, vx, vy`` of the bush; outputs ``Fx, Fy`` on the bush [N]; states
-        only for a frequency-dependent stiffness.
-    """
-    c = _matrix2("support damping", damping)
-    if isinstance(stiffness, RationalImpedance):
-        Am, Bm, Cm, Dm = stiffness.state_space()
-        n = Am.shape[0]
-        B = np.hstack([Bm, np.zeros((n, 2))])
-        D = np.hstack([Dm, -c])
-        return ct.ss(Am, B, Cm if n else np.zeros((2, 0)), D, name=name,
-                     inputs=["x", "y", "vx", "vy"], outputs=["Fx", "Fy"],
-                     states=[f"v{k // 2}{'xy'[k % 2]}" for k in range(n)])
-    k = _support_stiffness(stiffness)
-    D = -np.hstack([k, c])
-    return ct.ss(np.zeros((0, 0)), np.zeros((0, 4)), np.zeros((2, 0)), D, name=name,
-                 inputs=["x", "y", "vx", "vy"], outputs=["Fx", "Fy"])
-
-
-def _link(dst: str, src: str, signals: list[tuple[str, str]]) -> list[list[str]]:
-    return [[f"{dst}.{a}", f"{src}.{b}"] for a, b in signals]
-
-
-_MOTION = [("x", "x"), ("y", "y"), ("vx", "vx"), ("vy", "vy")]
-
-
-def _bush_links(film: str, bush: str, support: str) -> list[list[str]]:
-    """Connections of a film (relative form) to its bush and of the bush to its support,
-    by block name."""
-    return (_link(film, bush, [("xb", "x"), ("yb", "y"), ("vxb", "vx"), ("vyb", "vy")])
-            + _link(bush, film, [("Fx_film", "Fbx"), ("Fy_film", "Fby")])
-            + _link(support, bush, _MOTION)
-            + _link(bush, support, [("Fx_support", "Fx"), ("Fy_support", "Fy")]))
 _EXT_IN = ["rotor.Fx_ext", "rotor.Fy_ext"]
-
-
-def _film(film: FilmCoefficients | RationalImpedance, relative: bool) -> ct.StateSpace:
-    if isinstance(film, RationalImpedance):
-        return impedance_film_block(film, relative)
-    return film_block(film, relative)
 
 
 def rigid_support_model(mass: float, film: FilmCoefficients | RationalImpedance
@@ -269,9 +58,9 @@ def rigid_support_model(mass: float, film: FilmCoefficients | RationalImpedance
         ``Fx_ext, Fy_ext`` [N]; outputs ``x, y`` (rotor displacement) [m].
     """
     rotor = rotor_block(mass)
-    fb = _film(film, relative=False)
-    connections = (_link("film", "rotor", _MOTION)
-                   + _link("rotor", "film", [("Fx_film", "Fx"), ("Fy_film", "Fy")]))
+    fb = any_film_block(film, relative=False)
+    connections = (link("film", "rotor", MOTION)
+                   + link("rotor", "film", [("Fx_film", "Fx"), ("Fy_film", "Fy")]))
     return ct.interconnect([rotor, fb], connections=connections, inplist=_EXT_IN,
                            inputs=["Fx_ext", "Fy_ext"], outlist=["rotor.x", "rotor.y"],
                            outputs=["x", "y"], name="rigid_support")
@@ -301,11 +90,11 @@ def flexible_support_model(mass: float, film: FilmCoefficients | RationalImpedan
         States ``rotor_*`` and ``bush_*``; inputs ``Fx_ext, Fy_ext`` [N]; outputs ``x, y``
         (rotor) and ``xb, yb`` (bush) [m].
     """
-    blocks = [rotor_block(mass), _film(film, relative=True), bush_block(bush_mass),
+    blocks = [rotor_block(mass), any_film_block(film, relative=True), bush_block(bush_mass),
               support_block(support_stiffness, support_damping)]
-    connections = (_link("film", "rotor", _MOTION)
-                   + _link("rotor", "film", [("Fx_film", "Fx"), ("Fy_film", "Fy")])
-                   + _bush_links("film", "bush", "support"))
+    connections = (link("film", "rotor", MOTION)
+                   + link("rotor", "film", [("Fx_film", "Fx"), ("Fy_film", "Fy")])
+                   + bush_links("film", "bush", "support"))
     return ct.interconnect(blocks, connections=connections, inplist=_EXT_IN,
                            inputs=["Fx_ext", "Fy_ext"],
                            outlist=["rotor.x", "rotor.y", "bush.x", "bush.y"],
@@ -469,9 +258,9 @@ class RotorBearingSystem:
             _positive("bush mass", self.bush_mass)
             if not isinstance(self.support_stiffness, RationalImpedance):
                 object.__setattr__(self, "support_stiffness",
-                                   _support_stiffness(self.support_stiffness))
+                                   support_stiffness_matrix(self.support_stiffness))
             object.__setattr__(self, "support_damping",
-                               _matrix2("support damping", self.support_damping))
+                               matrix2("support damping", self.support_damping))
 
     @property
     def rigid_support(self) -> bool:

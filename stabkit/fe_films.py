@@ -1,0 +1,527 @@
+"""The FE rotor on its fluid films: film supports, static equilibrium and linearisation.
+
+The rotor of :mod:`stabkit.fe` at a constant speed Omega stands on bearings at nodes: oil
+films (:class:`FilmSupport`, the Reynolds equation solved at the journal's position and
+velocity) or fixed coefficients (:class:`LinearSupport`), with or without a floating bush on
+a support. :class:`RotorOnFilms` assembles the structure (rotor and bushes), finds its
+static equilibrium under the static loads and linearises the films there (the eight
+coefficients of each bearing: the derivative of the discrete film force on its static
+cavitated set); the linear flexible analysis (:mod:`stabkit.flexible`) takes its modes and
+the Newmark integration (:mod:`stabkit.transient`) its supports and equilibrium.
+
+Static equilibrium
+------------------
+With two bearings the rotor is statically determinate: the reactions of the rotor pinned at
+its bearings are the loads the films carry, and each journal's position follows from
+:func:`~stabkit.film.incompressible.equilibrium`. Newton on the whole rotor, with the film
+stiffness at the bearings, then closes the balance (no iteration for two bearings; the
+general case for more).
+
+References
+----------
+.. [1] C. A. A. Viana, D. S. Alves, T. H. Machado, "Linear and nonlinear performance analysis
+   of hydrodynamic journal bearings with different geometries", Appl. Sci. 12 (2022) 3215,
+   sections 2.2-2.3 (the FE rotor on its bearings, eight coefficients, eq. 10) (seed 001).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+import scipy.linalg as sla
+
+from .bearing import JournalBearing
+from .errors import ConvergenceError, InputError, JournalContact, matrix2
+from .errors import positive as _positive
+from .fe import FERotor, LinearBearing, node_index
+from .fe_modes import FEModes, structure_modes
+from .film.coefficients import FilmCoefficients
+from .film.incompressible import (
+    ReynoldsProblem,
+    coefficients_at,
+    equilibrium,
+    minimum_film_thickness,
+)
+from .models.fe_rotor import per_node
+from .support import support_stiffness_matrix
+from .threads import one_blas_thread
+
+__all__ = ["CONTACT_LIMIT", "TRANSIENT_GRID", "FilmSupport", "LinearSupport", "RotorOnFilms",
+           "StaticEquilibrium", "support_forces", "support_jacobians"]
+
+#: Film grid of the transient runs (cells around the circumference, over half the length):
+#: divisible by 2, 3 and 4 so that lobes meet on cell faces. For the seed's four lobed
+#: bearings at 35 Hz it gives the static eccentricity within 2 %, the stiffness within 2 %
+#: and the damping within 4.5 % of the default 192 x 12 grid, at a third to a sixth of the
+#: cost per solve; the orbit of the paper's rotor at 35 Hz within 1.4 % (elliptical,
+#: preload 0.25) and 3.5 % (three-lobe, 0.8) of the one on 192 x 12
+#: (benchmarks/bench_transient.py --accuracy).
+TRANSIENT_GRID = (48, 6)
+
+CONTACT_LIMIT = 0.01
+"""Default contact limit: a run stops when a journal's minimum film thickness falls below
+this fraction of its bearing's clearance c [-] (0.9 um for the seed's 90 um, the order of
+the combined roughness of ground journals and bored bearings)."""
+
+
+class FilmSupport:
+    """Oil film at a node: force and Jacobian from a Reynolds solve at the journal state.
+
+    Parameters
+    ----------
+    node : int
+        Bearing node (the journal's translations are the node's x and y).
+    problem : ReynoldsProblem
+        The film at the shaft speed (its grid sets cost and accuracy).
+    contact_limit : float, optional
+        Film thickness [m] below which the journal touches the bore (:meth:`check`);
+        CONTACT_LIMIT times the clearance by default.
+
+    Notes
+    -----
+    :meth:`force` solves the film at (u/c, u') with the squeeze term, starting the active-set
+    iteration from the previous cavitated set; :meth:`jacobian` gives K and C of the last
+    solved state (perturbation on its cavitated set, the derivative Newton needs).
+    """
+
+    def __init__(self, node: int, problem: ReynoldsProblem,
+                 contact_limit: float | None = None) -> None:
+        self.node = int(node)
+        self.problem = problem
+        self.geometry = problem.geometry
+        self.clearance = problem.geometry.clearance
+        self.contact_limit = (CONTACT_LIMIT * self.clearance if contact_limit is None
+                              else _positive("contact limit", contact_limit, "m"))
+        self.solves = 0
+        self._active: np.ndarray | None = None
+        self._state = None
+
+    def force(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Film force on the journal [N] at displacement u [m] and velocity v [m/s].
+
+        Raises
+        ------
+        InputError
+            When the journal touches the bore.
+        """
+        sol = self.problem.solve(u[0] / self.clearance, u[1] / self.clearance, v[0], v[1],
+                                 active=self._active)
+        self.solves += 1
+        self._active = sol.cavitated.ravel()
+        self._state = sol._state
+        return sol.force
+
+    def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
+        """(K, C) [N/m, N s/m] at the last state of :meth:`force`."""
+        return self._state.perturbation(boundary=False)
+
+    def check(self, u: np.ndarray, t: float) -> None:
+        """Raise :class:`JournalContact` if the film at u [m] (time t [s]) is thinner
+        than the contact limit."""
+        c = self.clearance
+        h = c * minimum_film_thickness(self.geometry, u[0] / c, u[1] / c)
+        if h < self.contact_limit:
+            raise JournalContact(t, self.node, h, self.contact_limit)
+
+
+class LinearSupport:
+    """Linear film f = f0 - K (u - u0) - C u' at a node.
+
+    Parameters
+    ----------
+    node : int
+        Bearing node.
+    stiffness, damping : array_like (2, 2)
+        K [N/m] and C [N s/m].
+    force0 : array_like (2,)
+        Force f0 at u = u0 and rest [N].
+    position0 : array_like (2,)
+        Position u0 [m].
+    """
+
+    def __init__(self, node: int, stiffness, damping, force0=(0.0, 0.0),
+                 position0=(0.0, 0.0)) -> None:
+        self.node = int(node)
+        self.K = np.asarray(stiffness, dtype=float)
+        self.C = np.asarray(damping, dtype=float)
+        self.f0 = np.asarray(force0, dtype=float)
+        self.u0 = np.asarray(position0, dtype=float)
+        self.solves = 0
+
+    def force(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """f0 - K (u - u0) - C v [N]."""
+        return self.f0 - self.K @ (u - self.u0) - self.C @ v
+
+    def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
+        """(K, C) [N/m, N s/m]."""
+        return self.K, self.C
+
+    def check(self, u: np.ndarray, t: float) -> None:
+        """Nothing to check: a linear film has no bore (its orbit may leave it, which
+        :func:`stabkit.nonlinear_check.check_speed` reports)."""
+
+
+def support_jacobians(supports) -> tuple[np.ndarray, np.ndarray]:
+    """Block-diagonal K_f and C_f of all supports at their last states."""
+    m = 2 * len(supports)
+    Kf, Cf = np.zeros((m, m)), np.zeros((m, m))
+    for k, s in enumerate(supports):
+        sl = slice(2 * k, 2 * k + 2)
+        Kf[sl, sl], Cf[sl, sl] = s.jacobian()
+    return Kf, Cf
+
+
+def support_forces(supports, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Forces of all supports at displacements u [m] and velocities v [m/s] (stacked)."""
+    return np.concatenate([s.force(u[2 * k:2 * k + 2], v[2 * k:2 * k + 2])
+                           for k, s in enumerate(supports)])
+
+
+@dataclass(frozen=True, eq=False)
+class StaticEquilibrium:
+    """The rotor at rest in its films under the static loads.
+
+    Attributes
+    ----------
+    deflection : ndarray (n_nodes, 4)
+        (x, y, theta_x, theta_y) of each node [m, rad], from the bearing centre line.
+    position : dict int -> ndarray (2,)
+        Journal position (x, y) at each bearing node [m].
+    eccentricity : dict int -> ndarray (2,)
+        Position / c of each oil-film journal [-].
+    force : dict int -> ndarray (2,)
+        Film force on each journal [N] (the bearing reactions).
+    films : dict int -> FilmCoefficients
+        Stiffness and damping at each bearing, those of the linear option: the derivative
+        of the discrete film force on its static cavitated set (module docstring), or the
+        given coefficients of a FilmCoefficients support.
+    iterations : int
+        Newton iterations on the whole rotor (after the per-bearing equilibria).
+    residual : float
+        max |K q - f_s - B f| / max |f| at the end [-].
+    bush_position : dict int -> ndarray (2,)
+        Position (x, y) of the floating bush at each bearing node on a support [m]; the
+        journal's position in its film (:attr:`position`) is relative to it.
+    """
+
+    deflection: np.ndarray
+    position: dict
+    eccentricity: dict
+    force: dict
+    films: dict
+    iterations: int
+    residual: float
+    bush_position: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        """Plain-Python form (SI units) for JSON."""
+        return {"deflection": self.deflection.tolist(),
+                "position": {j: p.tolist() for j, p in self.position.items()},
+                "eccentricity": {j: e.tolist() for j, e in self.eccentricity.items()},
+                "force": {j: f.tolist() for j, f in self.force.items()},
+                "films": {j: f.to_dict() for j, f in self.films.items()},
+                "bush_position": {j: p.tolist() for j, p in self.bush_position.items()},
+                "iterations": self.iterations, "residual": self.residual}
+
+    def plot(self, ax=None, z=None):
+        """Static deflection x and y along the shaft, bearings marked.
+
+        Parameters
+        ----------
+        z : array_like, optional
+            Axial node positions [m]; node numbers on the axis otherwise.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots(figsize=(6.5, 3.5))
+        pos = np.arange(self.deflection.shape[0]) if z is None else np.asarray(z) * 1e3
+        ax.plot(pos, self.deflection[:, 1] * 1e6, "k-", marker="o", ms=3, label="y")
+        ax.plot(pos, self.deflection[:, 0] * 1e6, "k--", marker="s", ms=3, mfc="white",
+                label="x")
+        nodes = list(self.position)
+        ax.plot(pos[nodes], [self.deflection[j, 1] * 1e6 for j in nodes], "^", color="0.4",
+                ms=9, ls="none", label="bearings")
+        ax.set_xlabel("node" if z is None else "axial position z [mm]")
+        ax.set_ylabel("static deflection [µm]")
+        ax.legend(fontsize=8)
+        return ax
+
+
+def _check_bearings(rotor: FERotor, bearings) -> dict:
+    if not isinstance(bearings, Mapping) or not bearings:
+        raise InputError("bearings must be a mapping from node to JournalBearing or "
+                         "FilmCoefficients.")
+    out = {}
+    for j in sorted(bearings):
+        b = bearings[j]
+        node = node_index(j, rotor.n_nodes, "bearing")
+        if isinstance(b, JournalBearing):
+            if b.is_gas:
+                raise InputError(f"the bearing at node {node} is a gas film; the transient "
+                                 "integration takes oil films (or FilmCoefficients).")
+        elif not isinstance(b, FilmCoefficients):
+            raise InputError(f"the bearing at node {node} must be a JournalBearing or "
+                             f"FilmCoefficients, got {type(b).__name__}.")
+        out[node] = b
+    return out
+
+
+def _check_grid(grid) -> tuple[int, int] | None:
+    if grid is None:
+        return None
+    if (not isinstance(grid, (tuple, list)) or len(grid) != 2
+            or any(isinstance(g, bool) or not isinstance(g, (int, np.integer)) for g in grid)
+            or grid[0] < 12 or grid[1] < 2):
+        raise InputError(f"grid must be (n_theta >= 12, n_z >= 2) integers or None, got "
+                         f"{grid!r}.")
+    return int(grid[0]), int(grid[1])
+
+
+@dataclass(frozen=True, eq=False)
+class RotorOnFilms:
+    """An FE rotor on its bearings at a constant speed: the structure, the films and their
+    static equilibrium, the linearisation there.
+
+    Parameters
+    ----------
+    rotor : FERotor
+        The rotor (its proportional damping C = alpha M + beta K is used).
+    speed : float
+        Shaft speed Omega [rad/s].
+    bearings : mapping int -> JournalBearing or FilmCoefficients
+        Bearing at each node: an oil film, or fixed coefficients about the bearing centre.
+    static_force : array_like (n_dof,), optional
+        Static loads [N, N m], e.g. ``rotor.gravity_force() + rotor.point_force(...)``.
+    grid : (int, int) or None
+        Film grid of every oil bearing (:data:`TRANSIENT_GRID`); None keeps each bearing's
+        own grid.
+    bush_mass : float or mapping, optional
+        Mass m_b [kg] of a floating bush round each bearing (or per bearing node), which
+        carries the film and sits on the support below; None for films in rigid housings.
+    support_stiffness, support_damping : float, array_like (2, 2) or mapping, optional
+        k_e [N/m] and c_e [N s/m] between each bush and the housing (an O-ring, a squeeze
+        film as its coefficients), given with ``bush_mass``.
+
+    Notes
+    -----
+    With bushes the structure has two more coordinates per bearing, the bush's x and y
+    (after the rotor's), with M = m_b I, K = k_e and C = c_e; a film acts on the journal
+    relative to its bush (connectivity +1 at the journal, -1 at the bush), and its
+    position, eccentricity and contact are those of the journal in the bush.
+    """
+
+    rotor: FERotor
+    speed: float
+    bearings: Mapping
+    static_force: np.ndarray | None = None
+    grid: tuple[int, int] | None = TRANSIENT_GRID
+    bush_mass: float | Mapping | None = None
+    support_stiffness: object = None
+    support_damping: object = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.rotor, FERotor):
+            raise InputError(f"rotor must be an FERotor, got {type(self.rotor).__name__}.")
+        object.__setattr__(self, "speed", _positive("speed", self.speed, "rad/s"))
+        object.__setattr__(self, "bearings", _check_bearings(self.rotor, self.bearings))
+        n = self.rotor.n_dof
+        f = np.zeros(n) if self.static_force is None else np.asarray(self.static_force,
+                                                                     dtype=float)
+        if f.shape != (n,) or not np.all(np.isfinite(f)):
+            raise InputError(f"static force must be a finite vector of length {n} (four "
+                             f"per node), got shape {f.shape}.")
+        object.__setattr__(self, "static_force", f)
+        object.__setattr__(self, "grid", _check_grid(self.grid))
+        self.bushes                                     # validated here
+
+    @cached_property
+    def bushes(self) -> dict[int, tuple[float, np.ndarray, np.ndarray]]:
+        """Bearing node -> (m_b [kg], k_e (2, 2) [N/m], c_e (2, 2) [N s/m]) of each bush;
+        empty for rigid housings."""
+        parts = (self.bush_mass, self.support_stiffness, self.support_damping)
+        if all(p is None for p in parts):
+            return {}
+        if any(p is None for p in parts):
+            raise InputError("bush_mass, support_stiffness and support_damping must be "
+                             "given together (or none of them for rigid housings).")
+        nodes = self.bearing_nodes
+        out = {}
+        for j, m, k, c in zip(nodes, *(per_node(name, v, nodes) for name, v in (
+                ("bush mass", self.bush_mass), ("support stiffness", self.support_stiffness),
+                ("support damping", self.support_damping))), strict=True):
+            out[j] = (_positive("bush mass", m, "kg"), support_stiffness_matrix(k),
+                      matrix2("support damping", c))
+        return out
+
+    @property
+    def n_coordinates(self) -> int:
+        """Coordinates of the structure: the rotor's and two per bush."""
+        return self.rotor.n_dof + 2 * len(self.bushes)
+
+    def bush_dofs(self, node: int) -> slice:
+        """Coordinates (x, y) of the bush at a bearing node in the structure's vector."""
+        k = list(self.bushes).index(node)
+        return slice(self.rotor.n_dof + 2 * k, self.rotor.n_dof + 2 * k + 2)
+
+    @cached_property
+    def connectivity(self) -> np.ndarray:
+        """B (n_coordinates, 2 n_bearings): a film sees its journal (+1) relative to its
+        bush (-1) and acts on both through B."""
+        B = np.zeros((self.n_coordinates, 2 * len(self.bearings)))
+        for k, j in enumerate(self.bearing_nodes):
+            B[4 * j:4 * j + 2, 2 * k:2 * k + 2] = np.eye(2)
+            if j in self.bushes:
+                B[self.bush_dofs(j), 2 * k:2 * k + 2] = -np.eye(2)
+        return B
+
+    @property
+    def bearing_nodes(self) -> tuple[int, ...]:
+        """Nodes of the bearings, in increasing order."""
+        return tuple(self.bearings)
+
+    @cached_property
+    def problems(self) -> dict[int, ReynoldsProblem]:
+        """Reynolds problem of each oil bearing at the speed, on :attr:`grid`."""
+        out = {}
+        for j, b in self.bearings.items():
+            if isinstance(b, JournalBearing):
+                if self.grid is not None:
+                    b = dataclasses.replace(b, grid=self.grid, _problems={})
+                out[j] = b.film(self.speed)
+        return out
+
+    @cached_property
+    def matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(M, C + Omega G, K) of the rotor, with the bushes on their supports."""
+        m = self.rotor.assemble()
+        M, D, K = m.M, m.C + self.speed * m.G, m.K
+        if not self.bushes:
+            return M, D, K
+        pad = [(0, 2 * len(self.bushes))] * 2
+        M, D, K = (np.pad(a, pad) for a in (M, D, K))
+        for j, (mb, ke, ce) in self.bushes.items():
+            b = self.bush_dofs(j)
+            M[b, b] += mb * np.eye(2)
+            K[b, b] += ke
+            D[b, b] += ce
+        return M, D, K
+
+    def equilibrium(self) -> StaticEquilibrium:
+        """Static equilibrium under :attr:`static_force` (computed once)."""
+        return self._equilibrium
+
+    @cached_property
+    def _equilibrium(self) -> StaticEquilibrium:
+        with one_blas_thread():
+            return _static_equilibrium(self)
+
+    def linear_bearings(self) -> list[LinearBearing]:
+        """The films' eight coefficients at the static equilibrium, as LinearBearings."""
+        return [LinearBearing.from_film(j, f) for j, f in self.equilibrium().films.items()]
+
+    @cached_property
+    def linear_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(M, D + B C_f B^T, K + B K_f B^T): the structure on the films' eight
+        coefficients at the equilibrium."""
+        M, D, K = self.matrices
+        B = self.connectivity
+        films = [self.equilibrium().films[j] for j in self.bearing_nodes]
+        Kf, Cf = (sla.block_diag(*(getattr(f, a) for f in films)) for a in ("K", "C"))
+        return M, D + B @ Cf @ B.T, K + B @ Kf @ B.T
+
+    def modes(self) -> FEModes:
+        """Modes of the linear model: the rotor (and its bushes on their supports) on the
+        films' eight coefficients at the equilibrium (:func:`stabkit.fe_modes.structure_modes`;
+        without bushes the same as :func:`stabkit.fe_modes.fe_rotor_modes` on :meth:`linear_bearings`)."""
+        return structure_modes(self.rotor, self.speed, *self.linear_matrices,
+                               bearing_nodes=self.bearing_nodes)
+
+    def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
+        """Fresh supports of the bearings: FilmSupport (oil, nonlinear) or LinearSupport
+        (linear option, FilmCoefficients), a FilmSupport with its contact limit [m]
+        (CONTACT_LIMIT times its clearance by default)."""
+        out = []
+        eq = self.equilibrium() if linear else None
+        for j, b in self.bearings.items():
+            if isinstance(b, FilmCoefficients):
+                out.append(LinearSupport(j, b.K, b.C))
+            elif linear:
+                f = eq.films[j]
+                out.append(LinearSupport(j, f.K, f.C, eq.force[j], eq.position[j]))
+            else:
+                out.append(FilmSupport(j, self.problems[j], contact_limit))
+        return out
+
+
+def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
+    """Per-bearing equilibria under the pinned-rotor reactions, then Newton on the rotor
+    (and the bushes on their supports)."""
+    rotor, f_rotor = model.rotor, model.static_force
+    K = model.matrices[2]
+    n = rotor.n_dof
+    nodes = model.bearing_nodes
+    dofs = np.array([4 * j + k for j in nodes for k in (0, 1)])
+    reactions = np.zeros(dofs.size)
+    if np.any(f_rotor):
+        q_pin = rotor.static_deflection(f_rotor, pinned=nodes).ravel()
+        reactions = (K[:n, :n] @ q_pin - f_rotor)[dofs]
+    supports = model.supports(linear=False)
+    u = np.concatenate([_start_position(model, j, reactions[2 * k:2 * k + 2])
+                        for k, j in enumerate(nodes)])
+    B = model.connectivity
+    f = np.pad(f_rotor, (0, model.n_coordinates - n))
+    fb = _static_forces(supports, u)
+    Kf = support_jacobians(supports)[0]
+    q = np.linalg.solve(K + B @ Kf @ B.T, f + B @ (fb + Kf @ u))
+    scale = max(np.abs(f).max(), 1.0)
+    for it in range(1, 31):
+        u = B.T @ q
+        fb = _static_forces(supports, u)
+        R = f + B @ fb - K @ q
+        res = float(np.abs(R).max() / scale)
+        if res <= 1e-10:
+            break
+        q = q + np.linalg.solve(K + B @ support_jacobians(supports)[0] @ B.T, R)
+    else:
+        raise ConvergenceError("static equilibrium of the rotor in its films did not "
+                               "converge", res, 30, q)
+    films, ecc, pos, force = {}, {}, {}, {}
+    for k, j in enumerate(nodes):
+        pos[j], force[j] = u[2 * k:2 * k + 2].copy(), fb[2 * k:2 * k + 2].copy()
+        b = model.bearings[j]
+        if isinstance(b, FilmCoefficients):
+            films[j] = b
+            continue
+        c = b.geometry.clearance
+        ecc[j] = pos[j] / c
+        _, Kj, Cj = coefficients_at(model.problems[j], *ecc[j], boundary=False)
+        films[j] = FilmCoefficients(Kj, Cj, speed=model.speed)
+    bush = {j: q[model.bush_dofs(j)].copy() for j in model.bushes}
+    return StaticEquilibrium(q[:n].reshape(-1, 4), pos, ecc, force, films, it - 1, res,
+                             bush)
+
+
+def _static_forces(supports, u: np.ndarray) -> np.ndarray:
+    try:
+        return support_forces(supports, u, np.zeros_like(u))
+    except InputError as exc:
+        raise ConvergenceError(f"static equilibrium: no film solution at the iterate "
+                               f"({exc})", np.inf, 0, u) from exc
+
+
+def _start_position(model: RotorOnFilms, node: int, reaction: np.ndarray) -> np.ndarray:
+    """Journal position [m] at which its film alone carries the pinned-rotor reaction."""
+    b = model.bearings[node]
+    if isinstance(b, FilmCoefficients) or not np.any(reaction):
+        return np.zeros(2)
+    eq = equilibrium(model.problems[node], -reaction)
+    return eq.eccentricity * b.geometry.clearance
