@@ -7,7 +7,7 @@ The rotor of :mod:`stabkit.examples.viana2022` at 35 Hz (next to its first bendi
 with the 3 g x 37 mm unbalance, from rest in the static equilibrium, one second of simulated
 time with the automatic step (the step error of the linear orbit at most 1 %). For each
 bearing (elliptical and three-lobe, preload 0.25 and 0.8; film grid
-``stabkit.transient.TRANSIENT_GRID``) it prints the wall time of the nonlinear run (a
+``stabkit.fe_films.TRANSIENT_GRID``) it prints the wall time of the nonlinear run (a
 Reynolds solve with the squeeze term at both bearings in every Newton iteration) and of the
 linear run (the eight coefficients at the equilibrium), the Newton evaluations per step and
 the orbit at bearing 1 over the last ten revolutions.

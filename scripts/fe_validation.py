@@ -101,7 +101,8 @@ def _convergence(L: float, d: float, timoshenko: bool) -> list[str]:
     for n in (4, 8, 16, 32):
         rotor = FERotor.uniform(L, d, n, material=m, shear_deformation=timoshenko,
                                 rotary_inertia=timoshenko)
-        f = np.array([x.mode.natural_freq for x in fe_rotor_modes(rotor, 0.0, pinned=(0, n)).modes
+        f = np.array([x.mode.natural_freq
+                      for x in fe_rotor_modes(rotor, 0.0, pinned=(0, n)).modes
                       if x.mode.natural_freq > 1])[[0, 2]]
         errors.append(f / exact - 1)
         order = ("–" if len(errors) < 2 else

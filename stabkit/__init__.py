@@ -10,9 +10,10 @@ from .errors import ConvergenceError, InputError, JournalContact
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry, Groove, Lobe
 from .fluids import Gas, Oil
-from .models import (DimensionlessGroups, RotorBearingSystem, bush_block, fe_rotor_bearing_model,
-                     fe_rotor_model, film_block, flexible_support_model, rigid_support_model,
-                     rotor_block, support_block, two_bearing_model)
+from .models import (DimensionlessGroups, RotorBearingSystem, bush_block,
+                     fe_rotor_bearing_model, fe_rotor_model, film_block,
+                     flexible_support_model, rigid_support_model, rotor_block, support_block,
+                     two_bearing_model)
 from .maps import IsoDampingMap, iso_damping_map, iso_damping_map_si, rank_hardware
 from .rules import DesignCheck, RuleResult, check_design, evaluate_rules
 from .support import Elastomer, SqueezeFilmDamper, SupportHardware

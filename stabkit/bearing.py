@@ -16,7 +16,7 @@ References
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -204,6 +204,10 @@ class JournalBearing:
     def is_gas(self) -> bool:
         """True for a gas film."""
         return isinstance(self.fluid, Gas)
+
+    def with_grid(self, grid: tuple[int, int]) -> JournalBearing:
+        """The same bearing on another film grid (with a film cache of its own)."""
+        return replace(self, grid=grid, _problems={})
 
     def film(self, speed: float) -> ReynoldsProblem | GasFilmProblem:
         """The Reynolds problem at a shaft speed [rad/s] (kept for reuse)."""

@@ -45,12 +45,12 @@ Supports, models
 ----------------
 Bearings are linear springs and dampers at nodes (:class:`LinearBearing`, from
 :class:`~stabkit.film.coefficients.FilmCoefficients` or 2x2 matrices); ``pinned`` nodes
-have their translations fixed, ``clamped`` nodes all four coordinates. :func:`stabkit.models.fe_rotor_model`
-is the rotor as a python-control block with the forces at chosen nodes as inputs and their
-motions as outputs, optionally reduced (Craig-Bampton), and
-:func:`stabkit.models.fe_rotor_bearing_model` joins it to the film, bush and support blocks
-at each bearing; :mod:`stabkit.fe_modes` gives the rotor's complex modes and Campbell
-diagram.
+have their translations fixed, ``clamped`` nodes all four coordinates.
+The matrices are those of the hardware: :func:`stabkit.models.fe_rotor_model` is the
+rotor as a python-control block with the forces at chosen nodes as inputs and their motions
+as outputs, optionally reduced (Craig-Bampton), :func:`stabkit.models.fe_rotor_bearing_model`
+joins it to the film, bush and support blocks at each bearing, and :mod:`stabkit.fe_modes`
+gives the rotor's complex modes and Campbell diagram.
 
 References
 ----------

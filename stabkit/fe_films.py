@@ -26,7 +26,6 @@ References
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -395,7 +394,7 @@ class RotorOnFilms:
         for j, b in self.bearings.items():
             if isinstance(b, JournalBearing):
                 if self.grid is not None:
-                    b = dataclasses.replace(b, grid=self.grid, _problems={})
+                    b = b.with_grid(self.grid)
                 out[j] = b.film(self.speed)
         return out
 
@@ -440,8 +439,9 @@ class RotorOnFilms:
 
     def modes(self) -> FEModes:
         """Modes of the linear model: the rotor (and its bushes on their supports) on the
-        films' eight coefficients at the equilibrium (:func:`stabkit.fe_modes.structure_modes`;
-        without bushes the same as :func:`stabkit.fe_modes.fe_rotor_modes` on :meth:`linear_bearings`)."""
+        films' eight coefficients at the equilibrium
+        (:func:`~stabkit.fe_modes.structure_modes`; without bushes the same as
+        :func:`~stabkit.fe_modes.fe_rotor_modes` on :meth:`linear_bearings`)."""
         return structure_modes(self.rotor, self.speed, *self.linear_matrices,
                                bearing_nodes=self.bearing_nodes)
 

@@ -95,8 +95,8 @@ def fe_campbell(rotor: FERotor, speeds, bearings: Sequence[LinearBearing] | Call
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
         raise InputError(f"count must be a positive integer, got {count!r}.")
     return FECampbell.from_modes(w, [
-        fe_rotor_modes(rotor, speed, bearings(speed) if callable(bearings) else bearings, pinned,
-                   clamped) for speed in w], count)
+        fe_rotor_modes(rotor, speed, bearings(speed) if callable(bearings) else bearings,
+                       pinned, clamped) for speed in w], count)
 
 
 def structure_modes(rotor: FERotor, speed: float, M, D, K, free=None,

@@ -125,8 +125,9 @@ class FlexibleSpeedSystem:
             bush = {} if d.rigid_support else {
                 "bush_mass": d.bush_mass, "support_stiffness": d.support_stiffness,
                 "support_damping": d.support_damping}
-            self.models[w] = RotorOnFilms(d.fe_rotor, w, {j: d.bearing for j in d.bearing_nodes},
-                                          d.static_force, d.bearing.grid, **bush)
+            bearings = {j: d.bearing for j in d.bearing_nodes}
+            self.models[w] = RotorOnFilms(d.fe_rotor, w, bearings, d.static_force,
+                                          d.bearing.grid, **bush)
         return FlexibleRotorSystem(self.models[w])
 
 

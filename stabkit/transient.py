@@ -84,16 +84,16 @@ consistent with the linear films and close to consistent with the nonlinear ones
 Contact
 -------
 After every step the minimum film thickness of each oil bearing (over its lobes, on 0.25
-deg) is compared with a contact limit, :data:`~stabkit.fe_films.CONTACT_LIMIT` of the clearance by default;
-below it the run stops with :class:`~stabkit.errors.JournalContact` (time, node, film
-thickness). A linear film has no bore and is not checked.
+deg) is compared with a contact limit, :data:`~stabkit.fe_films.CONTACT_LIMIT` of the
+clearance by default; below it the run stops with :class:`~stabkit.errors.JournalContact`
+(time, node, film thickness). A linear film has no bore and is not checked.
 
 Cost
 ----
 Every Newton iteration solves the film of each bearing (an active-set solve warm-started from
 the previous cavitated set) and its perturbation, so the film grid sets the cost:
-:data:`~stabkit.fe_films.TRANSIENT_GRID` by default (benchmarks/bench_transient.py gives its accuracy against
-finer grids and its time per simulated second).
+:data:`~stabkit.fe_films.TRANSIENT_GRID` by default (benchmarks/bench_transient.py gives
+its accuracy against finer grids and its time per simulated second).
 
 References
 ----------

@@ -407,8 +407,8 @@ def test_bush_equilibrium_and_response_against_the_python_control_model():
     for j in (0, 3, 6):
         np.testing.assert_allclose(Q[j, :2], [out[f"x_{j}"], out[f"y_{j}"]], rtol=1e-8)
     for j in (0, 6):
-        np.testing.assert_allclose(full[model.rotor_on_films.bush_dofs(j)], [out[f"xb_{j}"], out[f"yb_{j}"]],
-                                   rtol=1e-8)
+        np.testing.assert_allclose(full[model.rotor_on_films.bush_dofs(j)],
+                                   [out[f"xb_{j}"], out[f"yb_{j}"]], rtol=1e-8)
 
 
 def test_bush_linear_run_is_periodic_and_nonlinear_tends_to_it():

@@ -19,7 +19,8 @@ import scipy.linalg
 
 from ..errors import InputError, finite
 from ..fe import COORDINATES, FERotor, LinearBearing, plane_indices, state_matrix
-from .blocks import MOTION, any_film_block, bush_block, bush_links, is_single, link, support_block
+from .blocks import (MOTION, any_film_block, bush_block, bush_links, is_single, link,
+                     support_block)
 
 __all__ = ["fe_rotor_bearing_model", "fe_rotor_model", "per_node"]
 

@@ -20,7 +20,8 @@ import numpy as np
 from ..errors import InputError, finite
 from ..errors import positive as _positive
 from ..rotor import RigidRotor, station_matrix
-from .blocks import MOTION, any_film_block, bush_block, bush_links, is_single, link, support_block
+from .blocks import (MOTION, any_film_block, bush_block, bush_links, is_single, link,
+                     support_block)
 
 __all__ = ["RIGID_ROTOR_STATES", "bearing_supports", "rigid_rotor_block", "two_bearing_model",
            "two_films"]
