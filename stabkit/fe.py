@@ -614,7 +614,7 @@ class FERotor:
         return 4 * node_index(node, self.n_nodes, "coordinate") + COORDINATES.index(coordinate)
 
     def node_indices(self, nodes, what: str) -> tuple[int, ...]:
-        """Distinct valid node indices."""
+        """Distinct valid node indices, or an InputError naming ``what`` (e.g. "pinned")."""
         out = tuple(node_index(n, self.n_nodes, what) for n in np.atleast_1d(
             np.asarray(nodes, dtype=object)).tolist())
         if len(set(out)) != len(out):
@@ -656,9 +656,26 @@ class FERotor:
         G[np.ix_(ib, ia)] -= Gp * np.outer(sb, sa)
         return FEMatrices(M, K, G, self.alpha * M + self.beta * K)
 
-    def supported(self, bearings, pinned, clamped
-                   ) -> tuple[FEMatrices, np.ndarray, tuple[int, ...]]:
-        """The matrices with bearings added, the free dofs and the bearing nodes."""
+    def supported(self, bearings: Sequence[LinearBearing] = (), pinned: Sequence[int] = (),
+                  clamped: Sequence[int] = ()
+                  ) -> tuple[FEMatrices, np.ndarray, tuple[int, ...]]:
+        """The matrices with bearings added, the free dofs and the bearing nodes.
+
+        Parameters
+        ----------
+        bearings : sequence of LinearBearing
+            Springs and dampers at nodes, added to K and C.
+        pinned : sequence of int
+            Nodes whose translations are fixed (rotations free).
+        clamped : sequence of int
+            Nodes with all four coordinates fixed.
+
+        Returns
+        -------
+        (FEMatrices, ndarray of int, tuple of int)
+            M, K, G, C with the bearings; the coordinates that are not fixed; the nodes of
+            the bearings.
+        """
         m = self.assemble()
         K, C = m.K.copy(), m.C.copy()
         nodes = []
@@ -772,7 +789,7 @@ class FERotor:
         force : ndarray (n_dof,)
             Applied forces [N] and moments [N m] (e.g. :meth:`gravity_force`).
         bearings, pinned, clamped
-            Supports, as for :meth:`modes`; they must hold the rotor.
+            Supports, as for :meth:`supported`; they must hold the rotor.
 
         Returns
         -------
@@ -806,7 +823,7 @@ class FERotor:
         frequency : float, optional
             Excitation frequency w [rad/s]; the speed by default.
         bearings, pinned, clamped
-            Supports, as for :meth:`modes`.
+            Supports, as for :meth:`supported`.
 
         Returns
         -------
