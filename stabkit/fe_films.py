@@ -195,7 +195,7 @@ class StaticEquilibrium:
     force : dict int -> ndarray (2,)
         Film force on each journal [N] (the bearing reactions).
     films : dict int -> FilmCoefficients
-        Stiffness and damping at each bearing, those of the linear option: the derivative
+        Stiffness and damping at each bearing, those of the linear model: the derivative
         of the discrete film force on its static cavitated set (module docstring), or the
         given coefficients of a FilmCoefficients support.
     iterations : int
