@@ -36,8 +36,8 @@ from stabkit.cli import (bundled_example, speed_system_from_design,  # noqa: E40
                          system_from_design)
 from stabkit.design import load_design  # noqa: E402
 from stabkit.fluids import SILICONE_GRADES, Oil  # noqa: E402
-from stabkit.maps import (RULE_BOX, AffineSupportModel,  # noqa: E402
-                          iso_damping_map_si, rank_hardware)
+from stabkit.maps import RULE_BOX, iso_damping_map_si, rank_hardware  # noqa: E402
+from stabkit.models import AffineSupportModel  # noqa: E402
 from stabkit.optimize import design_support_si  # noqa: E402
 from stabkit.speed import SpeedDependentSystem  # noqa: E402
 from stabkit.support import SqueezeFilmDamper, SupportHardware  # noqa: E402

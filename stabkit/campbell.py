@@ -30,8 +30,7 @@ import control as ct
 import numpy as np
 
 from .errors import InputError
-from .maps import AffineSupportModel
-from .models import RotorBearingSystem
+from .models import AffineSupportModel, RotorBearingSystem
 from .progress import progress
 from .stability import ThresholdSpeed, damping_ratio
 

@@ -37,7 +37,6 @@ from .bearing import JournalBearing
 from .errors import ConvergenceError, InputError, JournalContact, matrix2
 from .errors import positive as _positive
 from .fe import FERotor, LinearBearing, node_index
-from .fe_modes import FEModes, structure_modes
 from .film.coefficients import FilmCoefficients
 from .film.incompressible import (
     ReynoldsProblem,
@@ -436,14 +435,6 @@ class RotorOnFilms:
         films = [self.equilibrium().films[j] for j in self.bearing_nodes]
         Kf, Cf = (sla.block_diag(*(getattr(f, a) for f in films)) for a in ("K", "C"))
         return M, D + B @ Cf @ B.T, K + B @ Kf @ B.T
-
-    def modes(self) -> FEModes:
-        """Modes of the linear model: the rotor (and its bushes on their supports) on the
-        films' eight coefficients at the equilibrium
-        (:func:`~stabkit.fe_modes.structure_modes`; without bushes the same as
-        :func:`~stabkit.fe_modes.fe_rotor_modes` on :meth:`linear_bearings`)."""
-        return structure_modes(self.rotor, self.speed, *self.linear_matrices,
-                               bearing_nodes=self.bearing_nodes)
 
     def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
         """Fresh supports of the bearings: FilmSupport (oil, nonlinear) or LinearSupport

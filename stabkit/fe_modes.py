@@ -22,10 +22,11 @@ import numpy as np
 from .campbell import CampbellDiagram
 from .errors import InputError, finite
 from .fe import FERotor, LinearBearing, state_matrix
+from .fe_films import RotorOnFilms
 from .stability import Mode, damping_ratio
 from .threads import one_blas_thread
 
-__all__ = ["FECampbell", "FEMode", "FEModes", "fe_campbell", "fe_rotor_modes",
+__all__ = ["FECampbell", "FEMode", "FEModes", "fe_campbell", "fe_rotor_modes", "modes_on_films",
            "structure_modes"]
 
 _RPM = 30 / np.pi
@@ -399,3 +400,22 @@ class FECampbell:
         ax.set_title("Campbell diagram of the FE rotor")
         ax.legend(fontsize=8, loc="upper left")
         return ax
+
+
+def modes_on_films(system: RotorOnFilms) -> FEModes:
+    """Modes of the linear model of a rotor on its films: the rotor (and its bushes on their
+    supports) on the films' eight coefficients at the static equilibrium
+    (:func:`structure_modes`; without bushes the same as :func:`fe_rotor_modes` on
+    :meth:`RotorOnFilms.linear_bearings`).
+
+    Parameters
+    ----------
+    system : RotorOnFilms
+        The rotor on its films at one speed.
+
+    Returns
+    -------
+    FEModes
+    """
+    return structure_modes(system.rotor, system.speed, *system.linear_matrices,
+                           bearing_nodes=system.bearing_nodes)

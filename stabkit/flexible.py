@@ -5,7 +5,7 @@ At each speed the films are linearised at the static equilibrium of the FE rotor
 (:meth:`stabkit.fe_films.RotorOnFilms.equilibrium`: the two bearings carry the reactions of
 the rotor pinned at its bearings, each journal at its own equilibrium), on the bearing's own
 grid. The modes are those of M q'' + (C + Omega G + C_f) q' + (K + K_f) q = 0
-(:meth:`stabkit.fe_films.RotorOnFilms.modes`); the threshold is the lowest speed at which the
+(:func:`stabkit.fe_modes.modes_on_films`); the threshold is the lowest speed at which the
 python-control model of the rotor on its film blocks
 (:func:`stabkit.models.fe_rotor_bearing_model`) has an
 eigenvalue in the right half-plane (:func:`stabkit.stability.threshold_speed`: a grid to
@@ -37,7 +37,7 @@ from .errors import InputError
 from .errors import positive as _positive
 from .fe import FERotor
 from .fe_films import RotorOnFilms
-from .fe_modes import FECampbell, FEMode, FEModes
+from .fe_modes import FECampbell, FEMode, FEModes, modes_on_films
 from .film.coefficients import FilmCoefficients
 from .models.fe_rotor import fe_rotor_bearing_model
 from .progress import progress
@@ -92,8 +92,8 @@ class FlexibleRotorSystem:
         return fe_rotor_bearing_model(self.rotor, self.speed, self.films, *parts)
 
     def modes(self) -> FEModes:
-        """The modes of the linear model (:meth:`RotorOnFilms.modes`)."""
-        return self.on_films.modes()
+        """The modes of the linear model (:func:`~stabkit.fe_modes.modes_on_films`)."""
+        return modes_on_films(self.on_films)
 
 
 @dataclass(eq=False)

@@ -49,6 +49,7 @@ import numpy as np
 
 from .errors import InputError, JournalContact
 from .errors import positive as _positive
+from .fe_modes import modes_on_films
 from .film.geometry import BearingGeometry
 from .film.incompressible import minimum_film_thickness
 from .spectrum import Orbit, plot_comparison
@@ -380,7 +381,7 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
         except JournalContact as exc:
             contact[name] = exc
     bearing = model.bearings.get(j)
-    zeta = min(m.mode.damping_ratio for m in model.modes().modes)
+    zeta = min(m.mode.damping_ratio for m in modes_on_films(model.rotor_on_films).modes)
     return SpeedCheck(model.speed, j, revolutions, results, contact,
                       getattr(bearing, "geometry", None), tol, zeta)
 

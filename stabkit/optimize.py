@@ -69,8 +69,8 @@ from math import comb
 import numpy as np
 
 from .errors import InputError
-from .maps import AffineSupportModel, IsoDampingMap
-from .models import DimensionlessGroups, RotorBearingSystem
+from .maps import IsoDampingMap
+from .models import AffineSupportModel, DimensionlessGroups, RotorBearingSystem
 from .progress import counter
 from .stability import Mode, damping_ratio, modal_analysis
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["polynomial_roots"]
+__all__ = ["damping_ratio", "polynomial_roots"]
 
 _UNITY3 = np.exp(2j * np.pi * np.arange(3) / 3)
 
@@ -134,3 +134,13 @@ def polynomial_roots(coeffs: np.ndarray, rtol: float = 1e-10,
     if np.any(bad):
         x[bad] = _companion_roots(c[bad])
     return x
+
+
+def damping_ratio(eigenvalues: np.ndarray) -> np.ndarray:
+    """Damping ratio zeta = -Re(s)/|s| of eigenvalues s [-].
+
+    A zero eigenvalue (a free, neutrally stable motion) has zeta = 0.
+    """
+    s = np.asarray(eigenvalues)
+    mag = np.abs(s)
+    return -s.real / np.where(mag > 0, mag, 1.0)

@@ -28,21 +28,12 @@ import numpy as np
 from .errors import InputError
 from .film.coefficients import FilmCoefficients
 from .progress import counter
+from .roots import damping_ratio
 
 __all__ = ["Mode", "ModalAnalysis", "modal_analysis", "damping_ratio",
            "RigidSupportCriterion", "rigid_support_criterion",
            "RigidRotorThreshold", "rigid_rotor_threshold", "WhirlConsistentMode",
            "whirl_consistent_mode", "ThresholdSpeed", "threshold_speed"]
-
-
-def damping_ratio(eigenvalues: np.ndarray) -> np.ndarray:
-    """Damping ratio zeta = -Re(s)/|s| of eigenvalues s [-].
-
-    A zero eigenvalue (a free, neutrally stable motion) has zeta = 0.
-    """
-    s = np.asarray(eigenvalues)
-    mag = np.abs(s)
-    return -s.real / np.where(mag > 0, mag, 1.0)
 
 
 @dataclass(frozen=True)

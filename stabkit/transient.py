@@ -124,7 +124,6 @@ from .errors import positive as _positive
 from .fe import FERotor, LinearBearing, Unbalance, node_index
 from .fe_films import (TRANSIENT_GRID, RotorOnFilms, StaticEquilibrium, support_forces,
                        support_jacobians)
-from .fe_modes import FEModes
 from .film.geometry import BearingGeometry
 from .film.incompressible import ReynoldsProblem, _contact_radius
 from .progress import progress
@@ -516,10 +515,6 @@ class TransientModel:
     def linear_bearings(self) -> list[LinearBearing]:
         """The films' eight coefficients at the static equilibrium, as LinearBearings."""
         return self.rotor_on_films.linear_bearings()
-
-    def modes(self) -> FEModes:
-        """Modes of the linear model (:meth:`RotorOnFilms.modes`)."""
-        return self.rotor_on_films.modes()
 
     def supports(self, linear: bool = False, contact_limit: float | None = None) -> list:
         """Fresh supports of the bearings (:meth:`RotorOnFilms.supports`)."""

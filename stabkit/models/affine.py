@@ -1,0 +1,164 @@
+"""The state matrix of a rotor on a flexible, damped support, affine in the support.
+
+The python-control model of rotor, film, bush and support is built and checked once; its
+state matrix is affine in the support stiffness and damping,
+
+    A(k_e, c_e) = A0 + k_e A1 + c_e A2,
+
+which three builds determine exactly (checked at a fourth). For an isotropic film and support
+the state matrix commutes with the rotation of every (x, y) pair, and the whirl coordinate
+z = x + i y reduces it to a complex 4x4 matrix A_c whose spectrum and its conjugate make the
+real 8x8 one. Since k_e and c_e enter only the bush row of A_c, its characteristic
+polynomial is affine as well,
+
+    p(s) = p0(s) + k_e p1(s) + c_e p2(s),
+
+so many supports are one batched quartic solve (:func:`stabkit.roots.polynomial_roots`).
+Anisotropic systems fall back to batched eigenvalues of the 8x8 matrices. Maps, root loci
+and the support optimiser evaluate supports through this structure.
+
+References
+----------
+.. [1] T. Waumans et al., J. Micromech. Microeng. 21 (2011) 104014, section 3.1, eq. 17 and
+   Fig. 4 (seed 002).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError
+from ..roots import damping_ratio, polynomial_roots
+from .point_mass import RotorBearingSystem
+
+__all__ = ["AffineSupportModel", "whirl_polynomials"]
+
+
+@dataclass(frozen=True)
+class AffineSupportModel:
+    """State matrix of a rotor-film-bush-support model as an affine function of (k_e, c_e).
+
+    Build it with :meth:`from_system`; evaluate many supports at once with
+    :meth:`eigenvalues` or :meth:`least_stable_damping`.
+
+    Attributes
+    ----------
+    A0, A1, A2 : ndarray
+        A(k_e, c_e) = A0 + k_e A1 + c_e A2 (k_e [N/m], c_e [N s/m]).
+    state_labels : list of str
+        State names of the python-control model.
+    whirl_poly : ndarray or None
+        (3, 5) complex coefficients of p0, p1, p2 (highest power first) of the whirl
+        polynomial when the system is isotropic, else None.
+    """
+
+    A0: np.ndarray
+    A1: np.ndarray
+    A2: np.ndarray
+    state_labels: list[str]
+    whirl_poly: np.ndarray | None = field(default=None)
+
+    @classmethod
+    def from_system(cls, system: RotorBearingSystem) -> "AffineSupportModel":
+        """Extract the affine structure from three python-control builds of ``system``.
+
+        Parameters
+        ----------
+        system : RotorBearingSystem
+            A system with a bush; its own support values are not used.
+
+        Raises
+        ------
+        InputError
+            If the system is rigidly supported.
+        """
+        if system.rigid_support:
+            raise InputError("an iso-damping map needs a bush and support, the system is "
+                             "rigidly mounted.")
+        k_ref, c_ref = system.film.k_direct, system.film.c_direct
+
+        def A(k: float, c: float) -> np.ndarray:
+            return np.asarray(system.with_support(k, c).model().A, dtype=float)
+
+        model = system.with_support(0.0, 0.0).model()
+        A0 = np.asarray(model.A, dtype=float)
+        A1 = (A(k_ref, 0.0) - A0) / k_ref
+        A2 = (A(0.0, c_ref) - A0) / c_ref
+        probe = A(2.0 * k_ref, 3.0 * c_ref)
+        affine = A0 + 2.0 * k_ref * A1 + 3.0 * c_ref * A2
+        if not np.allclose(probe, affine, rtol=1e-12, atol=1e-12 * np.abs(probe).max()):
+            raise RuntimeError("the state matrix is not affine in the support parameters.")
+        labels = list(model.state_labels)
+        return cls(A0, A1, A2, labels, whirl_polynomials(labels, (A0, A1, A2)))
+
+    @property
+    def isotropic(self) -> bool:
+        """True when the whirl-coordinate reduction applies."""
+        return self.whirl_poly is not None
+
+    def eigenvalues(self, k_e, c_e) -> np.ndarray:
+        """Eigenvalues for arrays of supports.
+
+        Parameters
+        ----------
+        k_e, c_e : array_like
+            Support stiffness [N/m] and damping [N s/m], broadcast together.
+
+        Returns
+        -------
+        ndarray, shape (..., 8)
+            All eigenvalues [rad/s] (for an isotropic system: the four roots of the whirl
+            polynomial followed by their conjugates).
+        """
+        k, c = np.broadcast_arrays(np.asarray(k_e, float), np.asarray(c_e, float))
+        shape = k.shape
+        k, c = k.ravel(), c.ravel()
+        if self.isotropic:
+            coeffs = (self.whirl_poly[0][None, :] + k[:, None] * self.whirl_poly[1][None, :]
+                      + c[:, None] * self.whirl_poly[2][None, :])
+            r = polynomial_roots(coeffs)
+            w = np.concatenate([r, r.conj()], axis=1)
+        else:
+            A = (self.A0[None] + k[:, None, None] * self.A1[None]
+                 + c[:, None, None] * self.A2[None])
+            w = np.linalg.eigvals(A)
+        return w.reshape(shape + (w.shape[-1],))
+
+    def least_stable_damping(self, k_e, c_e) -> np.ndarray:
+        """Least-stable damping ratio min(-Re s/|s|) for arrays of supports [-]."""
+        k, c = np.broadcast_arrays(np.asarray(k_e, float), np.asarray(c_e, float))
+        if self.isotropic:
+            shape = k.shape
+            coeffs = (self.whirl_poly[0][None, :] + k.ravel()[:, None] * self.whirl_poly[1]
+                      + c.ravel()[:, None] * self.whirl_poly[2])
+            r = polynomial_roots(coeffs)
+            return damping_ratio(r).min(axis=1).reshape(shape)
+        return damping_ratio(self.eigenvalues(k, c)).min(axis=-1)
+
+
+def whirl_polynomials(labels: list[str], mats: tuple[np.ndarray, ...]) -> np.ndarray | None:
+    """Whirl-coordinate characteristic polynomials of (A0, A1, A2), or None if anisotropic.
+
+    A block [[a, b], [-b, a]] acting on (x, y) is multiplication by a - i b acting on
+    z = x + i y, so A_c = A[x, x] - i A[x, y] over the x- and y-type states.
+    """
+    index = {n: i for i, n in enumerate(labels)}
+    xs = [i for n, i in index.items() if n.endswith("x") and n[:-1] + "y" in index]
+    ys = [index[labels[i][:-1] + "y"] for i in xs]
+    if 2 * len(xs) != len(labels):
+        return None
+    blocks = []
+    for A in mats:
+        axx, axy = A[np.ix_(xs, xs)], A[np.ix_(xs, ys)]
+        ayx, ayy = A[np.ix_(ys, xs)], A[np.ix_(ys, ys)]
+        scale = max(np.abs(A).max(), 1e-300)
+        if not (np.allclose(axx, ayy, atol=1e-12 * scale)
+                and np.allclose(axy, -ayx, atol=1e-12 * scale)):
+            return None
+        blocks.append(axx - 1j * axy)
+    c0 = np.poly(blocks[0])
+    c1 = np.poly(blocks[0] + blocks[1]) - c0
+    c2 = np.poly(blocks[0] + blocks[2]) - c0
+    return np.array([c0, c1, c2])
