@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 from docs_output import write_page  # noqa: E402
-from stabkit.design import (BEARING_TYPES, INTEGER_PAIR, LIST, PAIR,  # noqa: E402
+from stabkit.schema import (BEARING_TYPES, INTEGER_PAIR, LIST, PAIR,  # noqa: E402
                             QUANTITY_KINDS, SCALAR, SCHEMA, SECTIONS, SEVERITIES, Field,
                             Section)
 from stabkit.units import quote  # noqa: E402

@@ -1,11 +1,12 @@
 """stabkit: stability of rotors on fluid-film bearings.
 
 The public API: film coefficients, python-control models of rotor, film, bush and support,
-modal analysis and stability criteria, iso-damping maps, design rules and design files.
+modal analysis and stability criteria, iso-damping maps, design rules, design files and
+the study of a design (``Study(load_design(path)).run(["check", "threshold"])``).
 """
 
 from .bearing import CoefficientTable, FrequencyTable, JournalBearing
-from .design import Design, load_design
+from .design import BearingSpec, Design, load_design
 from .errors import ConvergenceError, InputError, JournalContact
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry, Groove, Lobe
@@ -29,17 +30,18 @@ from .stability import (ModalAnalysis, Mode, RigidRotorThreshold, RigidSupportCr
                         ThresholdSpeed, modal_analysis, rigid_rotor_threshold,
                         rigid_support_criterion, threshold_speed, whirl_consistent_mode)
 
-__version__ = "0.1.0"
+from .study import Study, StudyResult, run
+from .version import __version__
 
 __all__ = [
-    "ConvergenceError", "InputError", "JournalContact", "FilmCoefficients",
+    "__version__", "ConvergenceError", "InputError", "JournalContact", "FilmCoefficients",
     "DimensionlessGroups", "RotorBearingSystem", "bush_block", "film_block",
     "flexible_support_model", "rigid_support_model", "rotor_block", "support_block",
     "ModalAnalysis", "Mode", "RigidRotorThreshold", "RigidSupportCriterion",
     "modal_analysis", "rigid_rotor_threshold", "rigid_support_criterion",
     "IsoDampingMap", "iso_damping_map", "iso_damping_map_si",
     "DesignCheck", "RuleResult", "check_design", "evaluate_rules",
-    "Design", "load_design",
+    "BearingSpec", "Design", "load_design", "Study", "StudyResult", "run",
     "BearingGeometry", "Groove", "Lobe", "Oil", "JournalBearing", "CoefficientTable",
     "Gas", "FrequencyTable", "SqueezeFilmDamper", "ThresholdSpeed", "threshold_speed",
     "whirl_consistent_mode", "Elastomer", "SupportHardware", "rank_hardware",

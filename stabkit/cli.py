@@ -12,9 +12,11 @@
                                         stable at the design speed, 1 when not
 
 Without DESIGN the bundled example (the spindle of Waumans et al. 2011, its gas film solved
-from the wave bearing) is used. A design with a [bearing] has its oil or gas film solved when
-it is read; check and modes then print the equilibrium found (eccentricity ratio and
-attitude angle) when there is a load. Invalid input prints one line and exits with status 2.
+from the wave bearing) is used. Each command reads the design, runs its
+:class:`~stabkit.study.Study` and prints the result; a design with a [bearing] has its oil or
+gas film solved by the study, and check and modes then print the equilibrium found
+(eccentricity ratio and attitude angle) when there is a load. Invalid input prints one line
+and exits with status 2.
 """
 
 from __future__ import annotations
@@ -23,90 +25,41 @@ import argparse
 import json
 import math
 import sys
-from dataclasses import replace
-from importlib import resources
 from pathlib import Path
 
-from .design import Design, load_design
+from .design import load_design
 from .errors import InputError
+from .examples import bundled_example
 from .files import save_figure
-from .models import RotorBearingSystem
-from .progress import progress, show_progress
-from .rules import DesignCheck, check_design, rule_box
-from .speed import SpeedDependentSystem
-from .stability import modal_analysis
+from .progress import show_progress
+from .rules import DesignCheck
+from .study import FLEXIBLE_MODES, Study
 
-__all__ = ["main", "bundled_example", "system_from_design", "speed_system_from_design"]
+__all__ = ["main"]
 
 _STATUS_MARK = {"pass": "pass", "advice": "ADVICE", "fail": "FAIL", "off": "off", "n/a": "n/a"}
-
-
-def bundled_example(name: str = "spindle") -> Path:
-    """Path of a design bundled in ``stabkit/examples`` (``spindle``, ``spindle_film_given``,
-    ``rule_violation``, ``invalid``, ``oil_two_axial_groove``, ``lobed_elliptical``,
-    ``viana2022``)."""
-    path = resources.files("stabkit.examples") / f"{name}.toml"
-    if not path.is_file():
-        raise InputError(f"no bundled example \"{name}\".")
-    return Path(str(path))
-
-
-def system_from_design(design: Design) -> RotorBearingSystem:
-    """The rotor-bearing system of a design file (rotor mass per bearing).
-
-    The film is :attr:`Design.film`: the coefficients of ``[film]``, or those of the
-    ``[bearing]`` solved at its equilibrium when the design was read.
-    """
-    if design.rigid_support:
-        return RotorBearingSystem(design.mass_per_bearing, design.film)
-    return RotorBearingSystem(design.mass_per_bearing, design.film, design.bush_mass,
-                              design.support_stiffness, design.support_damping)
-
-
-def speed_system_from_design(design: Design) -> SpeedDependentSystem:
-    """The design's rotor, bush and support on its [bearing], the film solved at any speed.
-
-    The film is taken at the equilibrium under ``operating.load`` or, for a gas film
-    without a load, with the journal centred; gas-film coefficients are frequency
-    dependent (a fitted rational model).
-    """
-    if design.bearing is None:
-        raise InputError(f"{design.source}: a threshold speed needs a [bearing] whose film "
-                         "can be solved at every speed; [film] coefficients hold at one "
-                         "speed only.")
-    where = ({"load": tuple(design.load_vector)} if design.load is not None
-             else {"eccentricity": (0.0, 0.0)})
-    return SpeedDependentSystem(design.bearing, design.mass_per_bearing, design.bush_mass,
-                                design.support_stiffness, design.support_damping,
-                                whirl_ratio=design.whirl_ratio or 0.5, **where)
-
-
-def _check(design: Design) -> DesignCheck:
-    return check_design(system_from_design(design), design.rules, design.map_K_e,
-                        design.map_C_e, design.map_points, name=design.name,
-                        limits=design.rule_limits)
 
 
 def _fmt(v) -> str:
     return "-" if v is None else f"{v:.4g}"
 
 
-def _bearing_line(design: Design) -> str | None:
+def _bearing_line(study: Study) -> str | None:
     """'bearing: two-axial-groove, eps = 0.584, attitude 44.7 deg', or None without a
     solved bearing."""
-    eq = design.equilibrium
+    eq = study.equilibrium
     if eq is None:
         return None
-    kind = (design.bearing_type or design.bearing.geometry.name).replace("_", "-")
+    kind = (study.design.bearing.type or study.bearing.geometry.name).replace("_", "-")
     return (f"bearing: {kind}, eps = {eq.eccentricity_ratio:.3g}, "
             f"attitude {math.degrees(eq.attitude_angle):.1f} deg")
 
 
-def _bearing_json(design: Design) -> dict | None:
+def _bearing_json(study: Study) -> dict | None:
     """The solved bearing and its equilibrium for JSON output, or None."""
-    if design.equilibrium is None:
+    if study.equilibrium is None:
         return None
-    d = design.to_dict()
+    d = study.design_dict()
     return {"bearing": d["bearing"], "load": d["load"], "load_angle": d["load_angle"],
             "equilibrium": d["equilibrium"]}
 
@@ -190,30 +143,13 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-def _optimize(design: Design, args) -> int:
-    import numpy as np
-
-    from .optimize import design_support_si
-
-    if design.rigid_support:
-        raise InputError(f"{design.source}: a support design needs [bush] and [support].")
-    if args.output:
+def _optimize(study: Study, args) -> int:
+    design = study.design
+    if args.output and not design.rigid_support:    # else the study's error comes first
         _write_atomic(None, Path(args.output), check_only=True)
-    if args.robust:
-        lo, hi = design.operating_range or (0.8 * design.speed, 1.2 * design.speed)
-        speeds = np.linspace(lo, hi, 5)
-        at = speed_system_from_design(design).at
-        exact = [at(w) for w in progress(speeds, "films at the operating speeds")]
-        # the design on the films' coefficients at the whirl ratio (one polynomial degree
-        # for all speeds), checked below on the frequency-dependent films
-        systems = [replace(s, film_model=None) for s in exact]
-    else:
-        speeds, systems = np.array([design.speed]), [system_from_design(design)]
-        exact = None
-    k, c = systems[0].film.k_direct, systems[0].film.c_direct
-    K, C = rule_box(design.rule_limits) if args.within_rules else (design.map_K_e,
-                                                                    design.map_C_e)
-    best = design_support_si(systems, (K[0] * k, K[1] * k), (C[0] * c, C[1] * c))
+    speeds = study.operating_speeds(args.robust)
+    best = study.optimize(robust=args.robust, within_rules=args.within_rules)
+    exact = study.damping_over_frequency(best, speeds) if args.robust else None
     if args.output:
         import matplotlib
         matplotlib.use("Agg")
@@ -234,10 +170,8 @@ def _optimize(design: Design, args) -> int:
                                            strict=True)):
             line = (f"  at {w * rpm:>11,.0f} rpm: least-stable damping ratio {z:.4g}, "
                     f"certified >= {cz:.4g}")
-            if exact is not None and exact[i].film_model is not None:
-                check = modal_analysis(exact[i].with_support(best.k_e, best.c_e).model())
-                line += (f"; {check.least_stable.damping_ratio:.4g} with the film solved "
-                         f"over frequency")
+            if exact is not None and exact[i] is not None:
+                line += f"; {exact[i]:.4g} with the film solved over frequency"
             print(line)
         for cert in best.certificates:
             print(f"  certificate: {cert.kind}, level {cert.level:.4g}, "
@@ -248,38 +182,34 @@ def _optimize(design: Design, args) -> int:
     return 0 if best.status == "ok" else 1
 
 
-def _report(design: Design, folder: Path) -> int:
+def _report(study: Study, folder: Path) -> int:
     from .report import build_report, write_report
 
     if not folder.parent.is_dir():
         raise InputError(f"output folder {folder}: its parent {folder.parent} does not exist.")
     import matplotlib
     matplotlib.use("Agg")
-    report = build_report(design)
+    report = build_report(study.run())
     folder.mkdir(exist_ok=True)
     html_path, json_path = write_report(report, folder)
-    print(f"design: {design.name}")
+    print(f"design: {study.design.name}")
     for line in report.summary_lines():
         print(f"  {line}")
     print(f"wrote {html_path} and {json_path} ({report.data['elapsed_s']:.1f} s)")
     return 0 if report.data["check"]["passed"] else 1
 
 
-def _threshold(design: Design, folder: Path, as_json: bool) -> int:
-    from .flexible import flexible_stability
-    from .threshold import threshold_summary
-
+def _threshold(study: Study, folder: Path, as_json: bool) -> int:
+    design = study.design
     if not folder.is_dir():
         raise InputError(f"output folder {folder} does not exist.")
     import matplotlib
     matplotlib.use("Agg")
-    if design.fe_rotor is not None:
-        summary = flexible_stability(design)
+    summary = study.threshold()
+    if study.flexible:
         diagram = summary.diagram
         figures = {"campbell.png": summary.plot()}
     else:
-        summary = threshold_summary(speed_system_from_design(design), design.speed,
-                                    design.speed_range)
         diagram = summary.campbell
         figures = {"campbell.png": diagram.plot()}
     figures["root_locus.png"] = diagram.root_locus().plot()
@@ -300,75 +230,66 @@ def _threshold(design: Design, folder: Path, as_json: bool) -> int:
 def _run(argv: list[str] | None) -> int:
     args = _parser().parse_args(argv)
     show_progress(not args.quiet)
-    design = load_design(args.design or bundled_example())
+    study = Study(load_design(args.design or bundled_example()))
+    design = study.design
     if args.command == "check":
-        chk = _check(design)
+        chk = study.check()
         if args.format == "junit":
             print(chk.to_junit(), end="")
         elif args.json or args.format == "json":
             out = chk.to_dict()
-            if design.equilibrium is not None:
-                out["bearing"] = _bearing_json(design)
+            if study.equilibrium is not None:
+                out["bearing"] = _bearing_json(study)
             print(json.dumps(out, indent=2))
         else:
-            _print_check(chk, _bearing_line(design))
+            _print_check(chk, _bearing_line(study))
         return 0 if chk.passed else 1
     if args.command == "map":
-        if design.rigid_support:
-            raise InputError(f"{design.source}: a map needs [bush] and [support] sections.")
+        iso = study.map()
         import matplotlib
         matplotlib.use("Agg")
-        chk = _check(design)
-        ax = chk.map.plot()
+        ax = iso.plot()
         ax.figure.suptitle(design.name, fontsize=9)
         _write_atomic(ax.figure, Path(args.output))
-        K, C, z = chk.map.optimum
-        print(f"wrote {args.output}: least-stable damping {chk.zeta_design:.4g} at the design "
-              f"point, optimum {z:.4g} at K_e = {K:.3g}, C_e = {C:.3g}")
+        K, C, z = iso.optimum
+        print(f"wrote {args.output}: least-stable damping {study.check().zeta_design:.4g} at "
+              f"the design point, optimum {z:.4g} at K_e = {K:.3g}, C_e = {C:.3g}")
         return 0
     if args.command == "threshold":
-        return _threshold(design, Path(args.output), args.json)
+        return _threshold(study, Path(args.output), args.json)
     if args.command == "report":
-        return _report(design, Path(args.output))
+        return _report(study, Path(args.output))
     if args.command == "optimize":
-        return _optimize(design, args)
-    if design.fe_rotor is not None:
-        return _flexible_modes(design, args.json)
-    system = system_from_design(design)
-    supported = modal_analysis(system.model())
-    rigid = modal_analysis(system.rigidly_supported().model())
+        return _optimize(study, args)
+    modes = study.modes()
+    if study.flexible:
+        return _flexible_modes(study, modes.flexible.modes, args.json)
     if args.json:
-        out = {"design": design.name, "supported": None if system.rigid_support
-               else supported.to_dict(), "rigid": rigid.to_dict()}
-        if design.equilibrium is not None:
-            out["bearing"] = _bearing_json(design)
+        out = {"design": design.name, "supported": None if modes.supported is None
+               else modes.supported.to_dict(), "rigid": modes.rigid.to_dict()}
+        if study.equilibrium is not None:
+            out["bearing"] = _bearing_json(study)
         print(json.dumps(out, indent=2))
         return 0
     print(f"design: {design.name}")
-    if design.equilibrium is not None:
-        print(_bearing_line(design))
-    if not system.rigid_support:
-        _print_modes("on the flexible, damped support:", supported.modes)
-    _print_modes("on a rigid mount:", rigid.modes)
+    if study.equilibrium is not None:
+        print(_bearing_line(study))
+    if modes.supported is not None:
+        _print_modes("on the flexible, damped support:", modes.supported.modes)
+    _print_modes("on a rigid mount:", modes.rigid.modes)
     return 0
 
 
-_FLEXIBLE_MODES = 8
-"""Modes of lowest natural frequency that ``stabkit modes`` lists for a flexible rotor."""
-
-
-def _flexible_modes(design: Design, as_json: bool) -> int:
+def _flexible_modes(study: Study, modes, as_json: bool) -> int:
     """The lowest modes of a flexible rotor on its films at the design speed."""
-    from .flexible import FlexibleSpeedSystem
-
-    modes = FlexibleSpeedSystem(design).at(design.speed).modes().modes[:_FLEXIBLE_MODES]
+    design = study.design
     if as_json:
         print(json.dumps({"design": design.name, "flexible": [
             {**m.mode.to_dict(), "frequency_Hz": m.frequency} for m in modes]}, indent=2))
         return 0
     print(f"design: {design.name}")
     _print_modes(f"the flexible rotor on the eight coefficients of each bearing at "
-                 f"{design.speed * 30 / math.pi:,.0f} rpm ({_FLEXIBLE_MODES} lowest modes):",
+                 f"{design.speed * 30 / math.pi:,.0f} rpm ({FLEXIBLE_MODES} lowest modes):",
                  [m.mode for m in modes])
     return 0
 

@@ -1,25 +1,19 @@
-"""The design file: its schema, its validation and the :class:`Design` it yields.
+"""The design file read into a :class:`Design`: value objects in SI units, nothing solved.
 
-A design file is TOML with the sections of :data:`SECTIONS` and the keys of :data:`SCHEMA`.
-Physical values are strings with units ("6.67 g", "0.472 N/um", "500000 rpm"), read by
-:func:`stabkit.units.parse_quantity`; bare numbers are taken as SI. The schema is the one
-source of truth: :func:`parse_design` validates against it and
-``scripts/make_design_reference.py`` writes ``docs/design-file.md`` from it.
+A design file is TOML with the sections and keys of :mod:`stabkit.schema`, which checks
+every field and converts it to SI. This module checks what relates several fields (a
+clearance below 0.05 D, the nodes of a shaft, the revolutions within the duration) and
+builds the value objects: the bore (:class:`~stabkit.film.geometry.BearingGeometry`) and
+lubricant (:class:`~stabkit.fluids.Oil` or :class:`~stabkit.fluids.Gas`) of a
+``[bearing]`` in a :class:`BearingSpec`, or the film coefficients of ``[film]``; the point
+mass of ``[rotor]``, or the flexible rotor (:class:`~stabkit.fe.FERotor`) of ``[shaft]`` and
+its ``[[disk]]`` entries with their unbalances and static force; the bush, the support, the
+operating point, the rules and the analysis settings.
 
-The film coefficients of a bearing are either given in ``[film]`` or computed: a
-``[bearing]`` (type and size of a journal bearing) with its ``[lubricant]`` is solved by
-:class:`stabkit.bearing.JournalBearing`, and the linearised coefficients become
-:attr:`Design.film`. An oil film is solved for the static equilibrium under
-``operating.load`` at ``operating.speed``. A gas film (``lubricant.gas`` or
-``lubricant.gas_viscosity``) depends on the whirl frequency as well: its coefficients are
-taken at ``operating.whirl_ratio`` times the speed, with the journal centred or, when
-``operating.load`` is given, at the static equilibrium under it.
-
-The rotor is either a point mass in ``[rotor]`` or a flexible (finite-element) rotor in
-``[shaft]`` with its ``[[disk]]`` entries: a :class:`~stabkit.fe.FERotor` on two equal
-``[bearing]`` at ``shaft.bearing_nodes``, whose oil film is solved under the mean bearing
-load (half the rotor's static force) for the point-mass analyses, and which
-:meth:`Design.transient_model` integrates in time for the ``[nonlinear_check]``.
+Reading a design solves nothing: the oil or gas film of a ``[bearing]``, its static
+equilibrium under ``operating.load`` (or, with ``[shaft]``, under the rotor's mean bearing
+load, half its static force), the systems and the analyses are those of a
+:class:`stabkit.study.Study` of the design.
 
 Every mistake is answered with one :class:`~stabkit.errors.InputError` whose message is a
 single sentence naming the field as ``section.key``.
@@ -27,594 +21,85 @@ single sentence naming the field as ``section.key``.
 
 from __future__ import annotations
 
-import difflib
 import math
-import numbers
 import os
 import tomllib
-from collections.abc import Callable
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from . import units as _units
-from .bearing import DEFAULT_GRID, JournalBearing
-from .errors import ConvergenceError, InputError
-from .fe import Disk, FERotor, Material, Shaft
+from .errors import InputError
+from .fe import Disk, FERotor, Material, Shaft, Unbalance
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
-from .film.incompressible import Equilibrium
-from .fluids import ISO_VG_GRADES, Gas, Oil
-from .fe import Unbalance
-from .transient import TRANSIENT_GRID, TransientModel
-from .units import KINDS, Kind, format_quantity, parse_quantity, quote
+from .fluids import Gas, Oil
+from .schema import (GASES, GROOVED_TYPES, LIMIT_NAMES, LOBED_TYPES, RULE_NAMES,
+                     check_sections, field_values, fields_of, raw_value)
+from .units import format_quantity, quote
 
-__all__ = ["Design", "Field", "NonlinearCheckSettings", "Section", "SECTIONS", "SCHEMA",
-           "RULE_NAMES", "LIMIT_NAMES", "SEVERITIES", "BEARING_TYPES", "GASES",
-           "LUBRICANT_MEDIA", "QUANTITY_KINDS", "load_design", "parse_design"]
+__all__ = ["BearingSpec", "Design", "NonlinearCheckSettings", "load_design", "parse_design"]
 
-#: Keys of [rules] that set limits (the rest set severities).
-LIMIT_NAMES = ("bush_mass_ratio_max", "support_stiffness_ratio_max",
-               "support_stiffness_ratio_advice", "support_damping_ratio_range",
-               "cross_coupling_ratio_max", "damping_ratio_min")
-RULE_NAMES = ("bush_mass_ratio", "support_stiffness_ratio", "support_damping_ratio",
-              "cross_coupling_ratio", "rigid_support_criterion", "stability")
-"""Design rules whose severity a design file may override in ``[rules]``."""
-
-SEVERITIES = ("fail", "advice", "off")
-"""Severities a design rule can be given."""
-
-SCALAR, MATRIX, SCALAR_OR_MATRIX, PAIR = "scalar", "2x2 table", "scalar or 2x2 table", "pair"
-INTEGER_PAIR, LIST = "pair of integers", "list of values"
-"""Shapes of a field's value."""
-
-QUANTITY_KINDS: dict[str, Kind] = {
-    **KINDS, "force": Kind((1, 1, -2, 0), "a force", "N", "5 kN"),
-    "rate": Kind((0, 0, -1, 0), "a rate", "1/s", "2 1/s"),
-    "unbalance": Kind((1, 1, 0, 0), "an unbalance (mass times radius)", "kg m", "111 g mm"),
-}
-"""Quantity kinds of design-file fields: :data:`stabkit.units.KINDS`, "force", "rate" (of
-mass-proportional damping, 1/s) and "unbalance" (kg m), which belong in ``stabkit.units``
-and are kept here until they move there."""
-
-BEARING_TYPES: dict[str, str] = {
-    "plain": "plain 360 deg bore (BearingGeometry.plain)",
-    "axial_groove": "circular bore with equally spaced axial grooves, the first at "
-                    "first_groove (BearingGeometry.axial_groove)",
-    "two_axial_groove": "circular bore with two axial grooves at the horizontal split, 0 and "
-                        "180 deg, so that a vertical load sits between them "
-                        "(BearingGeometry.axial_groove with 2 grooves)",
-    "partial_arc": "one arc from arc_start to arc_end, ambient pressure elsewhere "
-                   "(BearingGeometry.partial_arc)",
-    "elliptical": "two lobes, at the bottom and the top, split horizontal "
-                  "(BearingGeometry.elliptical)",
-    "three_lobe": "three lobes, one at the bottom (BearingGeometry.three_lobe)",
-    "four_lobe": "four lobes, one at the bottom (BearingGeometry.four_lobe)",
-    "offset_halves": "two lobes split horizontally, each with offset 1 by default "
-                     "(BearingGeometry.offset_halves)",
-    "wave": "wave-shaped bore h = c + a_w cos(n (theta - first_max)) with a relief groove at "
-            "ambient pressure in the diverging part of each wave (BearingGeometry.wave; "
-            "Waumans et al. 2011, Table 2)",
-}
-"""Bearing types of ``bearing.type``, with the bore each one stands for."""
-
-_GROOVED = ("axial_groove", "two_axial_groove")
-_LOBED = ("elliptical", "three_lobe", "four_lobe", "offset_halves")
 _LOBES = {"elliptical": 2, "three_lobe": 3, "four_lobe": 4, "offset_halves": 2}
 
-GASES: dict[str, Callable[[float], Gas]] = {"air": Gas.air, "helium": Gas.helium}
-"""Gases of ``lubricant.gas``: their :class:`~stabkit.fluids.Gas` constructors (Sutherland's
-law at a temperature)."""
-
-_OIL_FORMS = ("dynamic", "iso_vg", "kinematic")
-_GAS_FORMS = ("gas", "gas_viscosity")
-LUBRICANT_MEDIA: dict[str, tuple[str, ...]] = {"oil": _OIL_FORMS, "gas": _GAS_FORMS}
-"""The forms of ``[lubricant]`` by medium: keys of an oil and of a gas may not be mixed."""
-
-
-def _join(words: list[str], last: str = "and") -> str:
-    """'a, b and c'."""
-    return words[0] if len(words) == 1 else f"{', '.join(words[:-1])} {last} {words[-1]}"
-
-
-_TYPE_NOUNS = {"string": "text", "integer": "an integer",
-               "severity": _join([f'"{s}"' for s in SEVERITIES], "or")}
-
-
-def _article(word: str) -> str:
-    """'an elliptical', 'a plain'."""
-    return f"{'an' if word[:1] in 'aeiou' else 'a'} {word}"
-
 
 @dataclass(frozen=True)
-class Section:
-    """A section (TOML table, or array of tables) of the design file.
+class BearingSpec:
+    """The journal bearing of ``[bearing]`` and ``[lubricant]``, as written: nothing solved.
 
     Parameters
     ----------
-    name : str
-        Table name, as in ``[rotor]``.
-    required : bool
-        Whether the section must be present.
-    description : str
-        What the section holds (a lower-case phrase).
-    alternative : str, optional
-        A section that may stand in for this one: exactly one of the two must be given.
-    offers : str, optional
-        What the section gives as one of two alternatives, as messages offer it ("a point
-        mass in [rotor]").
-    required_with : str, optional
-        A section that needs this one.
-    only_with : (str, str), optional
-        (section, reason): a section without which this one is an error, and the reason
-        given in the message (a clause).
-    array : bool
-        Whether the section is an array of tables, ``[[disk]]``, each entry with the
-        section's keys; messages name an entry from 1, as ``disk[2].node``.
+    type : str
+        ``bearing.type`` as written in the file ("two_axial_groove").
+    geometry : BearingGeometry
+        The bore.
+    fluid : Oil or Gas
+        The lubricant at its film temperature.
+    grid : (int, int) or None
+        Finite-volume cells (around the circumference, over half the length) of
+        ``bearing.grid``; None for the default grid of
+        :class:`~stabkit.bearing.JournalBearing`.
+    ambient_pressure : float or None
+        Ambient pressure p_a around a gas bearing [Pa]; None for an oil.
     """
 
-    name: str
-    required: bool
-    description: str
-    alternative: str | None = None
-    offers: str | None = None
-    required_with: str | None = None
-    only_with: tuple[str, str] | None = None
-    array: bool = False
+    type: str
+    geometry: BearingGeometry
+    fluid: Oil | Gas
+    grid: tuple[int, int] | None = None
+    ambient_pressure: float | None = None
 
     @property
-    def heading(self) -> str:
-        """The section as written in TOML, ``[rotor]`` or ``[[disk]]``."""
-        return f"[[{self.name}]]" if self.array else f"[{self.name}]"
+    def is_gas(self) -> bool:
+        """True for a gas film."""
+        return isinstance(self.fluid, Gas)
 
-
-@dataclass(frozen=True)
-class Field:
-    """One key of the design file.
-
-    Parameters
-    ----------
-    section, key : str
-        Where the field is: ``[section]`` and ``key = ...``.
-    kind : str
-        A quantity kind of :data:`QUANTITY_KINDS`, or "string", "integer", "severity" or
-        "choice" (one of ``choices``).
-    description : str
-        One line, with the unit one would write.
-    required : bool
-        Whether the key must be given when its section (and form) is present.
-    default : Any
-        Value used when the key is left out, as written in TOML; None for no value.
-    example : Any
-        A typical value as written in TOML.
-    minimum, maximum : float, optional
-        Allowed range in SI units; None for no bound. For a 2x2 table the range applies to
-        the diagonal (direct) entries, for a pair to each of the two numbers.
-    exclusive_minimum, exclusive_maximum : bool
-        Whether the bounds themselves are excluded.
-    shape : str
-        SCALAR, MATRIX (a 2x2 table, rows force x, y and columns displacement x, y),
-        SCALAR_OR_MATRIX (a scalar s means s times the identity), PAIR ([low, high]),
-        INTEGER_PAIR (two integers, each in range) or LIST ([a, b, ...], at least one
-        value, each in range).
-    form : str, optional
-        Name of one of alternative forms of a section (e.g. "isotropic" or "anisotropic"
-        film); keys of two forms may not be mixed.
-    unit : str
-        Unit in which the range is written in messages and docs ("deg"); "" for the SI
-        unit.
-    choices : tuple
-        The allowed values, for the kind "choice" (strings) or an "integer".
-    only : tuple of str
-        Variants of the section that use the key: bearing types for ``[bearing]``, forms
-        for ``[lubricant]``; empty for all. The key is an error in the other variants.
-    required_for : tuple of str
-        Variants (bearing types, or forms of a section) in which the key is required.
-    defaults_for : tuple of (str, Any)
-        Defaults of particular variants, overriding ``default``.
-    with_section : str, optional
-        A section the key belongs with: the key is only allowed when that section is given
-        (and ``required`` then applies), e.g. operating.load with [bearing].
-    not_with : (str, str), optional
-        (section, reason): a section with which the key is an error (and takes no value),
-        and the reason given in the message (a clause), e.g. operating.load with [shaft].
-    required_when : (str, tuple of str, str), optional
-        (section, variants, words): the key is required when that other section is given
-        in one of those variants, e.g. operating.whirl_ratio with a gas [lubricant];
-        ``words`` name the case in messages and docs ("a gas [lubricant]").
-
-    Notes
-    -----
-    The variant of a section is its form (for ``[film]`` and ``[lubricant]``, found from
-    the keys given) or its ``type`` (for ``[bearing]``).
-    """
-
-    section: str
-    key: str
-    kind: str
-    description: str
-    required: bool = False
-    default: Any = None
-    example: Any = None
-    minimum: float | None = None
-    maximum: float | None = None
-    exclusive_minimum: bool = False
-    exclusive_maximum: bool = False
-    shape: str = SCALAR
-    form: str | None = None
-    unit: str = ""
-    choices: tuple = ()
-    only: tuple[str, ...] = ()
-    required_for: tuple[str, ...] = ()
-    defaults_for: tuple[tuple[str, Any], ...] = ()
-    with_section: str | None = None
-    not_with: tuple[str, str] | None = None
-    required_when: tuple[str, tuple[str, ...], str] | None = None
-
-    @property
-    def name(self) -> str:
-        """The field as named in messages, "section.key"."""
-        return f"{self.section}.{self.key}"
-
-    @property
-    def noun(self) -> str:
-        """What the field holds, with its article ("a mass", "an integer")."""
-        if self.choices:
-            return "one of " + _join([quote(c) for c in self.choices], "or")
-        if self.kind in QUANTITY_KINDS:
-            return QUANTITY_KINDS[self.kind].noun
-        return _TYPE_NOUNS[self.kind]
-
-    def used_by(self, variant: str | None) -> bool:
-        """Whether the key belongs to a variant of its section (a bearing type)."""
-        return not self.only or variant in self.only
-
-    def is_required(self, variant: str | None) -> bool:
-        """Whether the key must be given in a variant of its section."""
-        return self.required or (variant is not None and variant in self.required_for)
-
-    def default_for(self, variant: str | None) -> Any:
-        """The default (as written in TOML) in a variant of the section."""
-        return dict(self.defaults_for).get(variant, self.default)
-
-    def range_text(self) -> str:
-        """The allowed range in words ("> 0 kg", "from 10 to 2000"); "" when unbounded."""
-        unit = self.unit or (QUANTITY_KINDS[self.kind].si_unit
-                             if self.kind in QUANTITY_KINDS else "")
-        lo = None if self.minimum is None else format_quantity(self.minimum, unit)
-        hi = None if self.maximum is None else format_quantity(self.maximum, unit)
-        if lo is not None and hi is not None:
-            if not (self.exclusive_minimum or self.exclusive_maximum):
-                return f"from {lo} to {hi}"
-            left = "(" if self.exclusive_minimum else "["
-            right = ")" if self.exclusive_maximum else "]"
-            return f"in {left}{lo}, {hi}{right}"
-        if lo is not None:
-            return f"{'>' if self.exclusive_minimum else '>='} {lo}"
-        if hi is not None:
-            return f"{'<' if self.exclusive_maximum else '<='} {hi}"
-        return ""
-
-    def contains(self, value: float) -> bool:
-        """Whether an SI value lies in the allowed range."""
-        if self.minimum is not None:
-            if value < self.minimum or (self.exclusive_minimum and value == self.minimum):
-                return False
-        if self.maximum is not None:
-            if value > self.maximum or (self.exclusive_maximum and value == self.maximum):
-                return False
-        return True
-
-
-SECTIONS: tuple[Section, ...] = (
-    Section("design", True, "name and description of the design"),
-    Section("rotor", False, "a rigid rotor as a point mass: its mass and the number of "
-            "bearings that share it; give [rotor], or [shaft] for a flexible rotor",
-            alternative="shaft", offers="a point mass in [rotor]"),
-    Section("shaft", False, "a flexible rotor (stabkit.fe.FERotor): a shaft of Timoshenko "
-            "elements, either equal ones over a length (uniform form) or between given "
-            "axial positions (nodes form), with its material and proportional damping "
-            "C = alpha M + beta K, on two equal [bearing] at shaft.bearing_nodes, with the "
-            "rigid disks of [[disk]]; it needs a [bearing] with an oil [lubricant] (not "
-            "[film]), and the load on each bearing comes from the rotor: the weight of shaft "
-            "and disks and the disk forces, along -y; the point-mass analyses (map, rules, "
-            "optimiser) use half the rotor mass and the mean bearing load (half the total "
-            "static force), at which the film is solved; the modes, the threshold and the "
-            "[nonlinear_check] use the full FE rotor, each bearing under its own reaction "
-            "and, with [bush] and [support], in a floating bush on that support",
-            alternative="rotor", offers="a flexible rotor in [shaft]"),
-    Section("disk", False, "rigid disks on the nodes of the [shaft], one [[disk]] entry "
-            "each (an array of tables): a uniform annular disk of a diameter, an axial length "
-            "and a bore, with an unbalance and a static force on its node along -y (with "
-            "gravity); a journal sleeve at a bearing is a disk with no unbalance and no force",
-            only_with=("shaft", "disks sit on the nodes of a flexible rotor"), array=True),
-    Section("operating", True, "operating point: the speed at which the film coefficients "
-            "hold, the whirl ratio at which they are evaluated and, for a [bearing], the "
-            "static load it carries"),
-    Section("film", False, "linearised film coefficients of one bearing, either in the "
-            "isotropic (centred film) form or as full 2x2 tables K and C; give [film], or "
-            "[bearing] and [lubricant] to compute them", alternative="bearing",
-            offers="the film coefficients in [film]"),
-    Section("bearing", False, "a journal bearing whose film coefficients are computed by "
-            "the Reynolds solver (stabkit.bearing.JournalBearing) at operating.speed: an oil "
-            "film at its static equilibrium under operating.load (with [shaft], the mean "
-            "bearing load of the rotor); a gas film at the whirl frequency "
-            "operating.whirl_ratio x speed, with the journal centred or, when operating.load "
-            "is given, at its static equilibrium under the load; the keys depend on the type "
-            "(see the table below)", alternative="film",
-            offers="a bearing in [bearing] with its oil or gas in [lubricant]"),
-    Section("lubricant", False, "the lubricant of the [bearing]: an oil at its film "
-            "temperature, in one of three forms (dynamic viscosity and density, ISO VG grade "
-            "and temperature, or kinematic viscosity and density), or a gas, named (air or "
-            "helium, whose viscosity follows Sutherland's law at the temperature) or given "
-            "by a constant viscosity, with the ambient pressure; keys of an oil and of a gas "
-            "may not be mixed", required_with="bearing",
-            only_with=("bearing", "the lubricant is only used to solve the film of a "
-                       "[bearing]")),
-    Section("bush", False, "floating bush of a flexible support; omit [bush] and [support] "
-            "together for a rigid support",
-            only_with=("support", "give the support stiffness and damping in [support], or "
-                       "omit both for a rigid one")),
-    Section("support", False, "stiffness and damping between the bush and the housing "
-            "(e.g. O-rings and a squeeze film); requires [bush]",
-            only_with=("bush", "give the bush mass in [bush] for a flexible support, or omit "
-                       "both for a rigid one")),
-    Section("map", False, "settings of the iso-damping map over the dimensionless support "
-            "stiffness K_e = k_e/k_ii and damping C_e = c_e/c_ii"),
-    Section("nonlinear_check", False, "a nonlinear check of the flexible rotor: at each "
-            "speed the FE rotor of [shaft] on the nonlinear oil films of its two bearings is "
-            "integrated in time from its static equilibrium (stabkit.transient, "
-            "Design.transient_model), and the last revolutions give the orbit and full "
-            "spectrum of a node", only_with=("shaft", "the nonlinear check integrates the "
-                                             "flexible rotor of [shaft] in time")),
-    Section("rules", False, "severity overrides of the design rules: \"fail\", \"advice\" "
-            "or \"off\"; a rule left out keeps its own severity; and the limits of the "
-            "rules, for a company's own design standard (the defaults are the seed paper's)"),
-)
-"""The sections of a design file, in the order they are documented."""
-
-_RULE_DESCRIPTIONS = {
-    "bush_mass_ratio": "bush-to-rotor mass ratio M_b = m_b/m, with m the rotor mass per "
-                       "bearing (guideline M_b <= 0.1, Waumans et al. section 3.1)",
-    "support_stiffness_ratio": "support-to-film stiffness ratio K_e = k_e/k_ii (guideline "
-                               "K_e <= 0.5, better 0.3, Waumans et al. section 3.1)",
-    "support_damping_ratio": "support-to-film damping ratio C_e = c_e/c_ii (guideline "
-                             "2 < C_e < 20, Waumans et al. section 3.1)",
-    "cross_coupling_ratio": "film cross-coupling ratio kappa = k_ij/k_ii",
-    "rigid_support_criterion": "rigid-support stability criterion |kappa| <= 2 zeta_n, with "
-                               "zeta_n = c_ii/(2 m omega_n)",
-    "stability": "damping of the least-stable mode of the rotor-film-bush-support model",
-}
-
-_POSITIVE = {"minimum": 0.0, "exclusive_minimum": True}
-_NON_NEGATIVE = {"minimum": 0.0}
-_OIL_ONLY = ("shaft", "the transient of a flexible rotor needs an oil film, give an oil "
-             "(viscosity, iso_vg or kinematic_viscosity)")
-_K_TABLE = [["0.472 N/um", "0.077 N/um"], ["-0.077 N/um", "0.472 N/um"]]
-_C_TABLE = [["3 N s/m", "0 N s/m"], ["0 N s/m", "3 N s/m"]]
-
-SCHEMA: tuple[Field, ...] = (
-    Field("design", "name", "string", "name of the design, shown in reports",
-          required=True, example="My spindle"),
-    Field("design", "description", "string", "free text about the design", default=""),
-    Field("rotor", "mass", "mass", "total rotor mass [g]", required=True, example="6.67 g",
-          **_POSITIVE),
-    Field("rotor", "bearings", "integer", "number of identical bearings sharing the rotor "
-          "mass equally", default=1, example=2, minimum=1),
-    Field("shaft", "length", "length", "shaft length [mm], divided into equal elements",
-          required=True, example="700 mm", form="uniform", **_POSITIVE),
-    Field("shaft", "elements", "integer", "number of equal elements (elements + 1 nodes)",
-          required=True, example=18, form="uniform", minimum=1),
-    Field("shaft", "nodes", "length", "axial positions of the nodes [mm], strictly "
-          "increasing, at least two; element e joins nodes e and e + 1", required=True,
-          example=["0 mm", "60 mm", "260 mm", "640 mm", "700 mm"], shape=LIST, form="nodes"),
-    Field("shaft", "diameter", "length", "outer diameter of the shaft [mm]", required=True,
-          example="15 mm", **_POSITIVE),
-    Field("shaft", "inner_diameter", "length", "bore of a hollow shaft [mm], below diameter",
-          default="0 mm", example="0 mm", **_NON_NEGATIVE),
-    Field("shaft", "youngs_modulus", "pressure", "Young's modulus E of the shaft material "
-          "[GPa]", default="200 GPa", example="200 GPa", **_POSITIVE),
-    Field("shaft", "density", "density", "density of the shaft material [kg/m^3]",
-          default="7800 kg/m^3", example="7800 kg/m^3", **_POSITIVE),
-    Field("shaft", "poisson_ratio", "dimensionless", "Poisson's ratio nu of the shaft "
-          "material, for its shear modulus E / (2 (1 + nu)) [-]", default=0.3, example=0.3,
-          minimum=-1.0, maximum=0.5, exclusive_minimum=True, exclusive_maximum=True),
-    Field("shaft", "alpha", "rate", "mass-proportional damping alpha of C = alpha M + beta K "
-          "[1/s]", default=0, example="0 1/s", **_NON_NEGATIVE),
-    Field("shaft", "beta", "time", "stiffness-proportional damping beta of C = alpha M + "
-          "beta K [s]", default=0, example="1.5e-5 s", **_NON_NEGATIVE),
-    Field("shaft", "bearing_nodes", "integer", "the nodes of the two bearings, both the "
-          "[bearing], numbered from 1 at the first node (as the stations of a drawing): two "
-          "different nodes from 1 to the number of nodes", required=True, example=[3, 17],
-          shape=INTEGER_PAIR),
-    Field("disk", "node", "integer", "the node the disk sits on, numbered from 1 like "
-          "shaft.bearing_nodes", required=True, example=7),
-    Field("disk", "diameter", "length", "outer diameter of the disk [mm]", required=True,
-          example="94.7 mm", **_POSITIVE),
-    Field("disk", "length", "length", "axial length (thickness) of the disk [mm]",
-          required=True, example="47 mm", **_POSITIVE),
-    Field("disk", "inner_diameter", "length", "bore of the disk [mm], below its diameter; "
-          "default the shaft diameter (the shaft inside the disk is in its elements)",
-          example="15 mm", **_NON_NEGATIVE),
-    Field("disk", "density", "density", "density of the disk [kg/m^3]; default the shaft's",
-          example="7800 kg/m^3", **_POSITIVE),
-    Field("disk", "unbalance", "unbalance", "unbalance m e of the disk, turning with the "
-          "shaft [g mm]", default="0 g mm", example="111 g mm", **_NON_NEGATIVE),
-    Field("disk", "unbalance_phase", "angle", "angle of the unbalance from +x at t = 0, in "
-          "the direction of rotation [deg]", default="0 deg", example="0 deg", unit="deg"),
-    Field("disk", "force", "force", "static force on the disk node along -y, with gravity "
-          "[N]", default="0 N", example="200 N", **_NON_NEGATIVE),
-    Field("operating", "speed", "speed", "rotational speed [rpm]", required=True,
-          example="500000 rpm", **_POSITIVE),
-    Field("operating", "whirl_ratio", "dimensionless", "whirl frequency / speed at which "
-          "the film coefficients are evaluated (0.5: half-synchronous) [-]; a gas film is "
-          "solved at the whirl frequency whirl_ratio x speed, while with [film] or an oil "
-          "[bearing] it is only recorded (an oil film does not depend on it)", example=0.5,
-          required_when=("lubricant", _GAS_FORMS, "a gas [lubricant]"), **_POSITIVE),
-    Field("operating", "load", "force", "static load on one bearing [kN]: an oil film is "
-          "solved at the static equilibrium under it; a gas film too when it is given, and "
-          "with the journal centred (no static load) when it is left out", example="5 kN",
-          with_section="bearing", not_with=("shaft", "the load on each bearing comes from "
-                                            "the rotor, half its static force"),
-          required_when=("lubricant", _OIL_FORMS, "an oil [lubricant]"), **_POSITIVE),
-    Field("operating", "speed_range", "speed", "[low, high] of the speeds in which "
-          "`stabkit threshold` looks for the onset of instability [rpm]; default 0.05 to 3 "
-          "times the speed", example=["20000 rpm", "1200000 rpm"], shape=PAIR,
-          with_section="bearing", **_POSITIVE),
-    Field("operating", "operating_range", "speed", "[low, high] of the speeds the rotor runs "
-          "at [rpm], for `stabkit optimize --robust` (five speeds across it); default 0.8 to "
-          "1.2 times the speed", example=["400000 rpm", "600000 rpm"], shape=PAIR,
-          with_section="bearing", **_POSITIVE),
-    Field("operating", "load_angle", "angle", "direction of the load on the journal from "
-          "+x towards +y, the direction of rotation [deg]; -90 deg is gravity along -y",
-          default="-90 deg", example="-90 deg", unit="deg", with_section="bearing",
-          not_with=("shaft", "the load of a flexible rotor acts along -y, with gravity")),
-    Field("film", "k_direct", "stiffness", "direct stiffness k_ii [N/um]", required=True,
-          example="0.472 N/um", form="isotropic", **_POSITIVE),
-    Field("film", "k_cross", "stiffness", "cross-coupled stiffness k_ij [N/um]; positive "
-          "drives forward whirl", required=True, example="0.077 N/um", form="isotropic"),
-    Field("film", "c_direct", "damping", "direct damping c_ii [N s/m]", required=True,
-          example="3 N s/m", form="isotropic", **_POSITIVE),
-    Field("film", "c_cross", "damping", "cross-coupled damping c_ij [N s/m]",
-          default="0 N s/m", example="0 N s/m", form="isotropic"),
-    Field("film", "K", "stiffness", "stiffness table [N/um], rows force x, y, columns "
-          "displacement x, y", required=True, example=_K_TABLE, shape=MATRIX,
-          form="anisotropic"),
-    Field("film", "C", "damping", "damping table [N s/m], rows force x, y, columns "
-          "velocity x, y", required=True, example=_C_TABLE, shape=MATRIX,
-          form="anisotropic"),
-    Field("bearing", "type", "choice", "bearing type (see the table below)", required=True,
-          example="two_axial_groove", choices=tuple(BEARING_TYPES)),
-    Field("bearing", "length", "length", "bearing length L [mm]", required=True,
-          example="50 mm", **_POSITIVE),
-    Field("bearing", "diameter", "length", "journal diameter D [mm]", required=True,
-          example="100 mm", **_POSITIVE),
-    Field("bearing", "clearance", "length", "radial clearance c [um], below 0.05 D; of a "
-          "lobed bearing the lobe (machined) clearance, the assembled one being "
-          "(1 - preload) c; of a wave bearing the mean film thickness of the centred "
-          "journal", required=True, example="100 um", **_POSITIVE),
-    Field("bearing", "preload", "dimensionless", "preload m of the lobes [-]", example=0.25,
-          minimum=0.0, maximum=1.0, exclusive_maximum=True, only=_LOBED,
-          required_for=_LOBED),
-    Field("bearing", "offset", "dimensionless", "position of each lobe's middle line as a "
-          "fraction of its arc (0.5: symmetric lobes) [-]", default=0.5, example=0.5,
-          minimum=0.0, maximum=1.0, only=_LOBED, defaults_for=(("offset_halves", 1),)),
-    Field("bearing", "amplitude", "length", "wave amplitude a_w [um], below the clearance "
-          "c", example="5 um", only=("wave",), required_for=("wave",), **_POSITIVE),
-    Field("bearing", "waves", "integer", "number of waves n around the circumference, each "
-          "360/n deg long", default=3, example=3, minimum=1, only=("wave",)),
-    Field("bearing", "grooves", "integer", "number of equally spaced axial grooves",
-          default=2, example=2, minimum=1, only=("axial_groove",)),
-    Field("bearing", "groove_width", "angle", "angular width of each groove [deg]; the "
-          "grooves of a lobed bearing sit at the lobe junctions (0: none), the relief "
-          "grooves of a wave bearing in the diverging part of each wave, at most "
-          "180 deg / waves wide", default="20 deg", example="20 deg", minimum=0.0,
-          maximum=2.0 * math.pi, exclusive_maximum=True, unit="deg",
-          only=_GROOVED + _LOBED + ("wave",),
-          defaults_for=(*((t, "0 deg") for t in _LOBED), ("wave", "36 deg"))),
-    Field("bearing", "groove_position", "dimensionless", "where each relief groove sits in "
-          "the diverging part of its wave, as the fraction of the free length before it: "
-          "0 right after the smallest film, 1 ending at the next largest film (the reading "
-          "of Waumans et al. that reproduces their k_ii and k_ij) [-]", default=1.0,
-          example=1.0, minimum=0.0, maximum=1.0, only=("wave",)),
-    Field("bearing", "first_max", "angle", "angle of the first largest film thickness from "
-          "+x, in the direction of rotation [deg]", default="0 deg", example="0 deg",
-          unit="deg", only=("wave",)),
-    Field("bearing", "first_groove", "angle", "angle of the first groove centre from +x, "
-          "in the direction of rotation [deg]", default="0 deg", example="0 deg",
-          unit="deg", only=("axial_groove",)),
-    Field("bearing", "arc_start", "angle", "start of the arc from +x, in the direction of "
-          "rotation [deg]", example="180 deg", unit="deg", only=("partial_arc",),
-          required_for=("partial_arc",)),
-    Field("bearing", "arc_end", "angle", "end of the arc [deg], after arc_start and at most "
-          "360 deg further", example="360 deg", unit="deg", only=("partial_arc",),
-          required_for=("partial_arc",)),
-    Field("bearing", "supply_pressure", "pressure", "groove pressure above ambient [bar]",
-          default="0 bar", example="0 bar", minimum=0.0, unit="bar",
-          only=_GROOVED + _LOBED),
-    Field("bearing", "grid", "integer", "finite-volume cells [around the circumference, "
-          "over half the length], at least 8 around; left out, the default grid of "
-          "stabkit.bearing.JournalBearing", example=[72, 12], minimum=2, maximum=1000,
-          shape=INTEGER_PAIR),
-    Field("lubricant", "viscosity", "dynamic_viscosity", "dynamic viscosity mu at the film "
-          "temperature [mPa s]", required=True, example="27.622 mPa s", form="dynamic",
-          **_POSITIVE),
-    Field("lubricant", "iso_vg", "integer", "ISO VG grade (ISO 3448): the kinematic "
-          "viscosity at 40 degC [cSt]", required=True, example=32, form="iso_vg",
-          choices=ISO_VG_GRADES),
-    Field("lubricant", "temperature", "temperature", "film temperature [degC] of an ISO VG "
-          "oil, or of a gas named by gas (whose viscosity follows Sutherland's law)",
-          default="40 degC", example="40 degC", minimum=243.15, maximum=523.15, unit="degC",
-          only=("iso_vg", "gas"), defaults_for=(("gas", "20 degC"),)),
-    Field("lubricant", "viscosity_100C", "kinematic_viscosity", "kinematic viscosity at "
-          "100 degC from the oil's data sheet [cSt], needed at any temperature but 40 degC "
-          "(ASTM D341 between 40 and 100 degC)", example="5.4 cSt", form="iso_vg",
-          minimum=0.3e-6, exclusive_minimum=True, unit="cSt"),
-    Field("lubricant", "kinematic_viscosity", "kinematic_viscosity", "kinematic viscosity "
-          "nu at the film temperature [cSt]", required=True, example="22 cSt",
-          form="kinematic", unit="cSt", **_POSITIVE),
-    Field("lubricant", "density", "density", "density of an oil at the film temperature "
-          "[kg/m^3] (a gas film's density follows its pressure)", default="870 kg/m^3",
-          example="863 kg/m^3", required_for=("kinematic",), only=_OIL_FORMS, **_POSITIVE),
-    Field("lubricant", "gas", "choice", "the gas, its viscosity by Sutherland's law at "
-          "temperature: air (U.S. Standard Atmosphere 1976) or helium (fitted to the NIST "
-          "correlation), see stabkit.fluids.Gas", required=True, example="air", form="gas",
-          choices=tuple(GASES), not_with=_OIL_ONLY),
-    Field("lubricant", "gas_viscosity", "dynamic_viscosity", "constant dynamic viscosity of "
-          "a gas [Pa s], independent of temperature", required=True, example="1.82e-5 Pa s",
-          form="gas_viscosity", not_with=_OIL_ONLY, **_POSITIVE),
-    Field("lubricant", "ambient_pressure", "pressure", "ambient pressure p_a around a gas "
-          "bearing, at its ends and in its relief grooves [kPa]", default="101.325 kPa",
-          example="101.325 kPa", unit="kPa", only=_GAS_FORMS, **_POSITIVE),
-    Field("bush", "mass", "mass", "mass of the floating bush [g]", required=True,
-          example="0.74 g", **_POSITIVE),
-    Field("support", "stiffness", "stiffness", "support stiffness k_e [N/um], a value or "
-          "a 2x2 table like film.K; at most 1e5 N/um (stiffer is a rigid mount: leave out "
-          "[bush] and [support])", required=True, example="0.04 N/um",
-          shape=SCALAR_OR_MATRIX, maximum=1e11, unit="N/um", **_NON_NEGATIVE),
-    Field("support", "damping", "damping", "support damping c_e [N s/m], a value or a 2x2 "
-          "table like film.C", required=True, example="17 N s/m", shape=SCALAR_OR_MATRIX,
-          **_NON_NEGATIVE),
-    Field("map", "K_e", "dimensionless", "[low, high] of the log-spaced K_e axis [-]",
-          default=[0.01, 10], example=[0.01, 10], shape=PAIR, **_POSITIVE),
-    Field("map", "C_e", "dimensionless", "[low, high] of the log-spaced C_e axis [-]",
-          default=[0.1, 100], example=[0.1, 100], shape=PAIR, **_POSITIVE),
-    Field("map", "points", "integer", "number of points per axis", default=200,
-          example=200, minimum=10, maximum=2000),
-    Field("nonlinear_check", "speeds", "speed", "shaft speeds of the runs [Hz or rpm]",
-          required=True, example=["35 Hz", "60 Hz"], shape=LIST, **_POSITIVE),
-    Field("nonlinear_check", "duration", "time", "time integrated at each speed from the "
-          "static equilibrium [s]", default="1 s", example="1 s", **_POSITIVE),
-    Field("nonlinear_check", "revolutions", "integer", "revolutions at the end of each run "
-          "that make the orbit and the full spectrum, within the duration at the slowest "
-          "speed", default=10, example=10, minimum=1),
-    Field("nonlinear_check", "node", "integer", "the node whose orbit is shown, numbered "
-          "from 1 like shaft.bearing_nodes; default the first bearing node", example=3),
-    Field("nonlinear_check", "grid", "integer", "finite-volume cells of the films in the "
-          "transient [around the circumference, over half the length], at least 12 around "
-          "(stabkit.transient.TRANSIENT_GRID)", default=list(TRANSIENT_GRID),
-          example=list(TRANSIENT_GRID), minimum=2, maximum=1000, shape=INTEGER_PAIR),
-    *(Field("rules", rule, "severity", description, example="advice")
-      for rule, description in _RULE_DESCRIPTIONS.items()),
-    Field("rules", "bush_mass_ratio_max", "dimensionless", "largest bush mass ratio M_b "
-          "[-]", default=0.1, example=0.1, **_POSITIVE),
-    Field("rules", "support_stiffness_ratio_max", "dimensionless", "largest support "
-          "stiffness ratio K_e [-]", default=0.5, example=0.5, **_POSITIVE),
-    Field("rules", "support_stiffness_ratio_advice", "dimensionless", "support stiffness "
-          "ratio K_e above which the rule gives advice [-], at most "
-          "support_stiffness_ratio_max", default=0.3, example=0.3, **_POSITIVE),
-    Field("rules", "support_damping_ratio_range", "dimensionless", "[low, high] of the "
-          "support damping ratio C_e, limits excluded [-]", default=[2, 20],
-          example=[2, 20], shape=PAIR, **_POSITIVE),
-    Field("rules", "cross_coupling_ratio_max", "dimensionless", "largest cross-coupling "
-          "ratio |kappa| [-]", default=1.0, example=1.0, **_POSITIVE),
-    Field("rules", "damping_ratio_min", "dimensionless", "least-stable damping ratio the "
-          "model must exceed [-] (0: stable; a standard may ask for a margin such as 0.05)",
-          default=0.0, example=0.05, minimum=0.0, maximum=1.0, exclusive_maximum=True),
-)
-"""Every key of a design file, section by section."""
+    def to_dict(self) -> dict:
+        """Plain-Python form (SI): bore, lobes, grooves, lubricant and grid (None for the
+        default). The lubricant of an oil has its density; that of a gas its film
+        temperature (None for a constant viscosity) and the ambient pressure."""
+        g, fluid = self.geometry, self.fluid
+        if self.is_gas:
+            lubricant = {"name": fluid.name, "gas": True, "viscosity": fluid.viscosity,
+                         "temperature": (None if fluid.sutherland_constant is None
+                                         else fluid.temperature),
+                         "ambient_pressure": self.ambient_pressure}
+        else:
+            lubricant = {"name": fluid.name, "gas": False, "viscosity": fluid.viscosity,
+                         "density": fluid.density}
+        return {
+            "type": self.type, "name": g.name, "length": g.length, "diameter": g.diameter,
+            "clearance": g.clearance,
+            "lobes": [{"start": lb.start, "end": lb.end, "preload": lb.preload,
+                       "offset": lb.offset, "wave_amplitude": lb.wave_amplitude * g.clearance,
+                       "waves": int(lb.waves), "wave_phase": lb.wave_phase}
+                      for lb in g.lobes],
+            "grooves": [{"center": gr.center, "width": gr.width, "pressure": gr.pressure}
+                        for gr in g.grooves],
+            "lubricant": lubricant,
+            "grid": None if self.grid is None else [int(n) for n in self.grid],
+        }
 
 
 @dataclass(frozen=True)
@@ -631,21 +116,23 @@ class NonlinearCheckSettings:
         Revolutions at the end of each run that make the orbit and the full spectrum.
     node : int
         Node whose orbit is shown (from 0).
-    grid : (int, int)
-        Film grid of the transient (cells around the circumference, over half the length).
+    grid : (int, int) or None
+        Film grid of the transient (cells around the circumference, over half the length);
+        None for the transient's own, :data:`stabkit.transient.TRANSIENT_GRID`.
     """
 
     speeds: tuple[float, ...]
     duration: float
     revolutions: int
     node: int
-    grid: tuple[int, int]
+    grid: tuple[int, int] | None = None
 
     def to_dict(self) -> dict:
         """Plain-Python form (SI units), the node numbered from 1 as in the design file."""
         return {"speeds": list(self.speeds), "duration": self.duration,
                 "revolutions": self.revolutions, "node": self.node + 1,
-                "grid": list(self.grid)}
+                "grid": None if self.grid is None else list(self.grid)}
+
 
 
 @dataclass(frozen=True, eq=False)
@@ -663,9 +150,10 @@ class Design:
     speed : float
         Rotational speed [rad/s].
     whirl_ratio : float or None
-        Whirl frequency / speed at which the film coefficients were evaluated [-].
-    film : FilmCoefficients
-        Film coefficients of one bearing, at ``speed`` and ``whirl_ratio * speed``.
+        Whirl frequency / speed at which the film coefficients are evaluated [-].
+    film : FilmCoefficients or None
+        Film coefficients of one bearing given in ``[film]``, at ``speed`` and
+        ``whirl_ratio * speed``; None with a ``[bearing]``, whose film a study solves.
     bush_mass : float or None
         Mass of the floating bush [kg]; None for a rigid support.
     support_stiffness : numpy.ndarray or None
@@ -682,12 +170,9 @@ class Design:
         Limits of the rules (:data:`LIMIT_NAMES` -> value), the seed paper's by default.
     source : str
         Where the design was read from (a path or "<string>").
-    bearing : JournalBearing or None
-        The bearing of ``[bearing]`` and ``[lubricant]`` (an oil or a
-        :class:`~stabkit.fluids.Gas` as its ``fluid``) whose solved film gave ``film``;
-        None when the coefficients were given in ``[film]``.
-    bearing_type : str or None
-        ``bearing.type`` as written in the file ("two_axial_groove").
+    bearing : BearingSpec or None
+        The bearing of ``[bearing]`` and ``[lubricant]``; None when the coefficients are
+        given in ``[film]``.
     load : float or None
         Static load on one bearing [N] (with ``[bearing]``); with ``[shaft]`` the mean
         bearing load, half the total static force; None for a gas film evaluated with the
@@ -695,11 +180,12 @@ class Design:
     load_angle : float
         Direction of the load on the journal from +x towards +y [rad]; the load vector is
         ``load * (cos(load_angle), sin(load_angle))``.
-    equilibrium : Equilibrium or None
-        Static equilibrium of the journal under the load (eccentricity, attitude angle,
-        Newton diagnostics), at which ``film`` holds; None without a load (a centred gas
-        film). For a gas its K and C are the static ones (whirl frequency 0), while
-        ``film`` holds at ``whirl_ratio * speed``.
+    load_field : str
+        Where the load comes from, as messages name it: "operating.load", or "shaft" for
+        the mean bearing load of a flexible rotor.
+    load_text : str or None
+        The load as messages show it: as written in the file (quoted), or in words for a
+        flexible rotor.
     speed_range : (float, float) or None
         Speeds in which to look for the threshold [rad/s] (``operating.speed_range``).
     operating_range : (float, float) or None
@@ -724,7 +210,7 @@ class Design:
     bearings: int
     speed: float
     whirl_ratio: float | None
-    film: FilmCoefficients
+    film: FilmCoefficients | None
     bush_mass: float | None
     support_stiffness: np.ndarray | None
     support_damping: np.ndarray | None
@@ -734,11 +220,11 @@ class Design:
     rules: dict[str, str]
     source: str
     rule_limits: dict = field(default_factory=dict)
-    bearing: JournalBearing | None = None
-    bearing_type: str | None = None
+    bearing: BearingSpec | None = None
     load: float | None = None
     load_angle: float = -0.5 * math.pi
-    equilibrium: Equilibrium | None = None
+    load_field: str = "operating.load"
+    load_text: str | None = None
     speed_range: tuple[float, float] | None = None
     operating_range: tuple[float, float] | None = None
     fe_rotor: FERotor | None = None
@@ -764,62 +250,25 @@ class Design:
             return None
         return self.load * np.array([math.cos(self.load_angle), math.sin(self.load_angle)])
 
-    def transient_model(self, speed: float, grid: tuple[int, int] | None = None
-                        ) -> TransientModel:
-        """The flexible rotor on the nonlinear films of its two bearings, for time
-        integration.
-
-        Parameters
-        ----------
-        speed : float
-            Shaft speed [rad/s].
-        grid : (int, int), optional
-            Film grid of the transient; by default ``nonlinear.grid``, or
-            :data:`~stabkit.transient.TRANSIENT_GRID` without ``[nonlinear_check]``.
-
-        Returns
-        -------
-        TransientModel
-            :attr:`fe_rotor` at ``speed`` with :attr:`bearing` at both
-            :attr:`bearing_nodes`, :attr:`static_force` and :attr:`unbalance`; with
-            ``[bush]`` and ``[support]``, each film in a bush of that mass on that support.
-
-        Raises
-        ------
-        InputError
-            When the design has no ``[shaft]``.
-        """
-        if self.fe_rotor is None:
-            raise InputError("[shaft]: the design has no flexible rotor to integrate in time; "
-                             "describe the rotor in [shaft] instead of [rotor].")
-        if grid is None:
-            grid = TRANSIENT_GRID if self.nonlinear is None else self.nonlinear.grid
-        bush = {} if self.rigid_support else {
-            "bush_mass": self.bush_mass, "support_stiffness": self.support_stiffness,
-            "support_damping": self.support_damping}
-        return TransientModel(self.fe_rotor, speed, {j: self.bearing for j in self.bearing_nodes},
-                              self.static_force, self.unbalance, grid, **bush)
-
     def to_dict(self) -> dict:
-        """Plain-Python form (SI units) for JSON output."""
+        """Plain-Python form (SI units) for JSON output: the design as read (the film of a
+        ``[bearing]`` and its equilibrium are in :meth:`stabkit.study.StudyResult.to_dict`)."""
         def table(a: np.ndarray | None) -> list | None:
             return None if a is None else a.tolist()
 
         return {
             "name": self.name, "description": self.description,
             "rotor_mass": self.rotor_mass, "bearings": self.bearings, "speed": self.speed,
-            "whirl_ratio": self.whirl_ratio, "film": self.film.to_dict(),
+            "whirl_ratio": self.whirl_ratio,
+            "film": None if self.film is None else self.film.to_dict(),
             "bush_mass": self.bush_mass, "support_stiffness": table(self.support_stiffness),
             "support_damping": table(self.support_damping), "map_K_e": list(self.map_K_e),
             "map_C_e": list(self.map_C_e), "map_points": self.map_points,
             "rules": dict(self.rules), "rule_limits": {
                 k: list(v) if isinstance(v, tuple) else v for k, v in self.rule_limits.items()},
             "source": self.source,
-            "bearing": None if self.bearing is None else _bearing_dict(self.bearing_type,
-                                                                        self.bearing),
+            "bearing": None if self.bearing is None else self.bearing.to_dict(),
             "load": self.load, "load_angle": self.load_angle,
-            "equilibrium": None if self.equilibrium is None
-            else _equilibrium_dict(self.equilibrium),
             "shaft": None if self.fe_rotor is None else self._shaft_dict(),
             "nonlinear_check": None if self.nonlinear is None else self.nonlinear.to_dict(),
         }
@@ -845,460 +294,6 @@ class Design:
         }
 
 
-def _bearing_dict(kind: str | None, bearing: JournalBearing) -> dict:
-    """Plain-Python form (SI) of a journal bearing: bore, lobes, grooves, lubricant and
-    grid. The lubricant of an oil has its density; that of a gas its film temperature (None
-    for a constant viscosity) and the ambient pressure."""
-    g, fluid = bearing.geometry, bearing.fluid
-    if bearing.is_gas:
-        lubricant = {"name": fluid.name, "gas": True, "viscosity": fluid.viscosity,
-                     "temperature": (None if fluid.sutherland_constant is None
-                                     else fluid.temperature),
-                     "ambient_pressure": bearing.ambient_pressure}
-    else:
-        lubricant = {"name": fluid.name, "gas": False, "viscosity": fluid.viscosity,
-                     "density": fluid.density}
-    return {
-        "type": kind, "name": g.name, "length": g.length, "diameter": g.diameter,
-        "clearance": g.clearance,
-        "lobes": [{"start": lb.start, "end": lb.end, "preload": lb.preload,
-                   "offset": lb.offset, "wave_amplitude": lb.wave_amplitude * g.clearance,
-                   "waves": int(lb.waves), "wave_phase": lb.wave_phase} for lb in g.lobes],
-        "grooves": [{"center": gr.center, "width": gr.width, "pressure": gr.pressure}
-                    for gr in g.grooves],
-        "lubricant": lubricant,
-        "grid": [int(n) for n in bearing.grid],
-    }
-
-
-def _equilibrium_dict(eq: Equilibrium) -> dict:
-    """Plain-Python form (SI) of the static equilibrium."""
-    return {"eccentricity": [float(v) for v in eq.eccentricity],
-            "eccentricity_ratio": eq.eccentricity_ratio,
-            "attitude_angle": float(eq.attitude_angle), "iterations": int(eq.iterations),
-            "residual": float(eq.residual)}
-
-
-def _did_you_mean(word: str, choices: list[str], wrap: str = '"{}"') -> str:
-    """' (did you mean "mass"?)' for the closest choice, or ""."""
-    match = difflib.get_close_matches(word, choices, n=1)
-    return f" (did you mean {wrap.format(match[0])}?)" if match else ""
-
-
-def _fields(section: str) -> list[Field]:
-    return [f for f in SCHEMA if f.section == section]
-
-
-def _section(name: str) -> Section:
-    return next(s for s in SECTIONS if s.name == name)
-
-
-def _check_sections(data: dict) -> None:
-    """Unknown, malformed and missing sections; one of two alternatives ([rotor] or
-    [shaft], [film] or [bearing]); a [bearing] with [shaft], [film] not; sections that need another
-    ([lubricant] with [bearing], [bush] with [support], [[disk]] with [shaft])."""
-    names = [s.name for s in SECTIONS]
-    for name, table in data.items():
-        if name not in names:
-            raise InputError(f"[{name}]: unknown section{_did_you_mean(name, names, '[{}]')}; "
-                             f"the sections are {', '.join(s.heading for s in SECTIONS)}.")
-        if not _section(name).array and not isinstance(table, dict):
-            raise InputError(f"{name}: {quote(table)} is not a table; write the section "
-                             f"as [{name}] followed by its keys.")
-        if _section(name).array and isinstance(table, dict):
-            raise InputError(f"{name}: [{name}] is a single table; write each entry as "
-                             f"[[{name}]] followed by its keys (an array of tables).")
-        if _section(name).array and not (isinstance(table, list)
-                                         and all(isinstance(e, dict) for e in table)):
-            raise InputError(f"{name}: {quote(table)} is not an array of tables; write each "
-                             f"entry as [[{name}]] followed by its keys.")
-    if "shaft" in data and "film" in data:
-        raise InputError("film: [film] is given with [shaft]; a flexible rotor needs its "
-                         "bearing film solved, so give [bearing] and an oil [lubricant] "
-                         "instead of the film coefficients.")
-    if "shaft" in data and "bearing" not in data:
-        raise InputError("[bearing]: required section is missing with [shaft]; a flexible "
-                         "rotor needs a journal bearing whose film is solved, give [bearing] "
-                         "and an oil [lubricant].")
-    for section in SECTIONS:
-        other = section.alternative
-        if section.required and section.name not in data:
-            raise InputError(f"[{section.name}]: required section is missing; it gives the "
-                             f"{section.description}.")
-        if other is None:
-            continue
-        offers = f"{section.offers}, or {_section(other).offers}"
-        if section.name not in data and other not in data:
-            raise InputError(f"[{section.name}]: required section is missing; give "
-                             f"{offers}.")
-        if section.name in data and other in data:
-            first, second = sorted((section.name, other), key=names.index)
-            raise InputError(f"{second}: [{first}] and [{second}] are both given; give "
-                             f"{offers}, not both.")
-    for section in SECTIONS:
-        needs = section.required_with
-        if needs is not None and needs in data and section.name not in data:
-            raise InputError(f"[{section.name}]: required section is missing with "
-                             f"[{needs}]; it gives {section.description}.")
-    for section in SECTIONS:
-        if section.only_with is None:
-            continue
-        needs, reason = section.only_with
-        if section.name in data and needs not in data:
-            raise InputError(f"{section.name}: {section.heading} is given without "
-                             f"[{needs}]; {reason}.")
-
-
-def _check_keys(section: Section, table: dict, label: str) -> None:
-    """Keys that the schema does not know, named as ``label.key``."""
-    keys = [f.key for f in _fields(section.name)]
-    for key in table:
-        if key not in keys:
-            raise InputError(f"{label}.{key}: unknown key{_did_you_mean(key, keys)}; "
-                             f"the keys of {section.heading} are {', '.join(keys)}.")
-
-
-_FORM_WHAT = {"film": "coefficients", "lubricant": "viscosity", "shaft": "nodes"}
-
-
-def _active_form(section: str, table: dict) -> str | None:
-    """The alternative form used by a section, or None when it has no alternatives."""
-    forms: dict[str, list[str]] = {}
-    for f in _fields(section):
-        if f.form is not None:
-            forms.setdefault(f.form, []).append(f.key)
-    if not forms:
-        return None
-    used = {form: [k for k in keys if k in table] for form, keys in forms.items()}
-    used = {form: keys for form, keys in used.items() if keys}
-    media = _MEDIA.get(section)
-    if media is not None and len({_medium(section, form) for form in used}) > 1:
-        raise _mixed_media(section, table)
-    if media is not None and used:     # the forms of the medium in use
-        medium = media[_medium(section, next(iter(used)))]
-        forms = {form: keys for form, keys in forms.items() if form in medium}
-    options = " or ".join(f"{_join(keys)} ({form} form)" for form, keys in forms.items())
-    if len(used) > 1:
-        found = " and ".join(keys[0] for keys in used.values())
-        if len(forms) == 2:
-            raise InputError(f"{section}: give either {options}, not both; found {found}.")
-        raise InputError(f"{section}: give the keys of one form only, {options}; "
-                         f"found {found}.")
-    if not used:
-        if media is not None:
-            options = " or ".join(f"{_article(name)} ({_media_keys(section, name)})"
-                                  for name in media)
-        raise InputError(f"{section}: no {_FORM_WHAT.get(section, 'values')} given; "
-                         f"expected {options}.")
-    return next(iter(used))
-
-
-_MEDIA = {"lubricant": LUBRICANT_MEDIA}
-"""Sections whose forms fall into media (oil, gas) that may not be mixed."""
-
-
-def _medium(section: str, variant: str | None) -> str | None:
-    """The medium ("oil", "gas") of a form of a section; None if the section has none."""
-    return next((name for name, forms in _MEDIA.get(section, {}).items()
-                 if variant in forms), None)
-
-
-def _media_keys(section: str, medium: str) -> str:
-    """'viscosity, iso_vg or kinematic_viscosity': the keys that choose a form of a medium."""
-    return _join([next(f.key for f in _fields(section) if f.form == form and f.required)
-                  for form in _MEDIA[section][medium]], "or")
-
-
-def _form_keys(section: str, table: dict) -> list[str]:
-    """The keys of a section's table that belong to a form, in the order written."""
-    keys = {f.key for f in _fields(section) if f.form is not None}
-    return [k for k in table if k in keys]
-
-
-def _medium_of_key(section: str, key: str) -> str | None:
-    """The medium a key of a section belongs to, None when it is shared."""
-    field = next(f for f in _fields(section) if f.key == key)
-    variants = (field.form,) if field.form is not None else field.only
-    media = {_medium(section, v) for v in variants} if variants else {None}
-    return media.pop() if len(media) == 1 else None
-
-
-def _written(section: str, table: dict, key: str) -> str:
-    """'gas = "air"'."""
-    return f"{key} = {quote(table[key])}"
-
-
-def _mixed_media(section: str, table: dict) -> InputError:
-    """Keys of an oil and a gas together: name the first key that departs from the medium
-    of the first form key written."""
-    first = _form_keys(section, table)[0]
-    medium = _medium_of_key(section, first)
-    later = next(k for k in table if _medium_of_key(section, k) not in (None, medium))
-    other = _medium_of_key(section, later)
-    choices = " or ".join(f"{_article(name)} ({_media_keys(section, name)})"
-                          for name in _MEDIA[section])
-    return InputError(f"{section}.{later}: a key of {_article(other)}, but "
-                      f"{_written(section, table, first)} gives {_article(medium)}; give "
-                      f"either {choices}, not both.")
-
-
-def _type_field(section: str) -> Field | None:
-    """The ``type`` field that selects the variant of a section ([bearing])."""
-    return next((f for f in _fields(section) if f.key == "type" and f.choices), None)
-
-
-def _variant(section: str, table: dict) -> str | None:
-    """The variant of a section: its form, or its type; None when it has neither."""
-    form = _active_form(section, table)
-    if form is not None:
-        return form
-    field = _type_field(section)
-    if field is None:
-        return None
-    if field.key not in table:
-        raise InputError(f"{field.name}: required key is missing; expected {field.noun}, "
-                         f"e.g. {field.key} = {quote(field.example)}.")
-    return _convert(field, table[field.key])
-
-
-def _not_used(field: Field, variant: str, table: dict) -> InputError:
-    """A key that the variant (bearing type, form) of its section does not use."""
-    section = field.section
-    if _type_field(section) is not None:
-        keys = [f.key for f in _fields(section) if f.used_by(variant) and f.form is None]
-        kind = f"{_article(variant)} {section}"
-        return InputError(f"{field.name}: not used by {kind}; the keys of {kind} are "
-                          f"{_join(keys)}.")
-    medium, own = _medium(section, variant), _medium_of_key(section, field.key)
-    first = _form_keys(section, table)[0]
-    if medium is not None and own is not None and own != medium:
-        return InputError(f"{field.name}: a key of {_article(own)}, but "
-                          f"{_written(section, table, first)} gives {_article(medium)}; "
-                          f"leave {field.key} out, or give {_article(own)} instead "
-                          f"({_media_keys(section, own)}).")
-    keys = [f.key for f in _fields(section)
-            if f.form == variant or (f.form is None and f.used_by(variant))]
-    return InputError(f"{field.name}: not used in the {variant} form "
-                      f"({_written(section, table, first)}); the keys of the {variant} form "
-                      f"are {_join(keys)}.")
-
-
-def _out_of_range(field: Field, name: str, raw: Any) -> InputError:
-    return InputError(f"{name}: {quote(raw)} is out of range; expected {field.noun} "
-                      f"{field.range_text()}.")
-
-
-def _parse(raw: Any, kind: str, name: str) -> float:
-    """:func:`stabkit.units.parse_quantity` for the kinds of :data:`QUANTITY_KINDS`."""
-    if kind in KINDS:
-        return parse_quantity(raw, kind, name)
-    spec = QUANTITY_KINDS[kind]     # "force", "rate", "unbalance", until stabkit.units has them
-    if isinstance(raw, numbers.Real) and not isinstance(raw, bool):
-        return _units._parse_number(raw, spec, name)
-    if isinstance(raw, str):
-        return _units._parse_text(raw, spec, name)
-    raise InputError(f"{name}: {quote(raw)} is not a quantity; expected a number and a "
-                     f'unit, e.g. "{spec.example}".')
-
-
-def _quantity(field: Field, raw: Any, name: str, check_range: bool = True) -> float:
-    value = _parse(raw, field.kind, name)
-    if check_range and not field.contains(value):
-        raise _out_of_range(field, name, raw)
-    return value
-
-
-def _table(field: Field, raw: Any) -> np.ndarray:
-    """A 2x2 table of quantities; the range applies to its diagonal."""
-    if not (isinstance(raw, list) and len(raw) == 2
-            and all(isinstance(row, list) and len(row) == 2 for row in raw)):
-        raise InputError(f"{field.name}: {quote(raw)} is not a 2x2 table; expected "
-                         f"[[xx, xy], [yx, yy]] with {field.noun} in each entry, "
-                         f"e.g. {quote(_K_TABLE if field.kind == 'stiffness' else _C_TABLE)}.")
-    axes = "xy"
-    return np.array([[_quantity(field, raw[i][j], f"{field.name}[{axes[i]}][{axes[j]}]",
-                                check_range=(i == j)) for j in range(2)] for i in range(2)])
-
-
-def _pair(field: Field, raw: Any) -> tuple[float, float]:
-    """[low, high] with low < high, each in range."""
-    if not (isinstance(raw, list) and len(raw) == 2):
-        raise InputError(f"{field.name}: {quote(raw)} is not a pair; expected [low, high], "
-                         f"e.g. {quote(field.default or field.example)}.")
-    low, high = (_quantity(field, v, f"{field.name}[{i}]") for i, v in enumerate(raw))
-    if not low < high:
-        raise InputError(f"{field.name}: {quote(raw)} is not increasing; expected "
-                         f"[low, high] with low < high, e.g. {quote(field.default or field.example)}.")
-    return low, high
-
-
-def _list(field: Field, raw: Any) -> tuple[float, ...]:
-    """[a, b, ...], at least one value, each in range."""
-    if not isinstance(raw, list):
-        raise InputError(f"{field.name}: {quote(raw)} is not a list; expected [a, b, ...] "
-                         f"with {field.noun} in each entry, e.g. {quote(field.example)}.")
-    if not raw:
-        raise InputError(f"{field.name}: [] is empty; expected at least one value, "
-                         f"e.g. {quote(field.example)}.")
-    return tuple(_quantity(field, v, f"{field.name}[{i}]") for i, v in enumerate(raw))
-
-
-def _not_a_choice(field: Field, name: str, raw: Any) -> InputError:
-    if all(isinstance(c, str) for c in field.choices):
-        hint = _did_you_mean(raw, list(field.choices)) if isinstance(raw, str) else ""
-    else:   # numbers: the nearest on a log scale
-        near = min(field.choices, key=lambda c: abs(math.log(c / raw))) if raw > 0 else None
-        hint = "" if near is None else f" (did you mean {near}?)"
-    return InputError(f"{name}: {quote(raw)} is not one of the allowed values{hint}; "
-                      f"expected {field.noun}.")
-
-
-def _integer(field: Field, raw: Any, name: str | None = None) -> int:
-    name = name or field.name
-    if not isinstance(raw, int) or isinstance(raw, bool):
-        wanted = field.noun if field.choices else f"an integer {field.range_text()}".rstrip()
-        raise InputError(f"{name}: {quote(raw)} is not an integer; expected {wanted}.")
-    if field.choices and raw not in field.choices:
-        raise _not_a_choice(field, name, raw)
-    if not field.contains(raw):
-        raise _out_of_range(field, name, raw)
-    return raw
-
-
-def _integer_pair(field: Field, raw: Any) -> tuple[int, int]:
-    if not (isinstance(raw, list) and len(raw) == 2):
-        each = f"an integer {field.range_text()}".rstrip()
-        raise InputError(f"{field.name}: {quote(raw)} is not a pair of integers; expected "
-                         f"[a, b] with each {each}, e.g. {quote(field.example)}.")
-    return tuple(_integer(field, v, f"{field.name}[{i}]") for i, v in enumerate(raw))
-
-
-def _choice(field: Field, raw: Any) -> str:
-    if not isinstance(raw, str):
-        raise InputError(f"{field.name}: {quote(raw)} is not text; expected {field.noun}.")
-    if raw not in field.choices:
-        raise _not_a_choice(field, field.name, raw)
-    return raw
-
-
-def _string(field: Field, raw: Any) -> str:
-    if not isinstance(raw, str):
-        raise InputError(f"{field.name}: {quote(raw)} is not text; expected a quoted "
-                         f"string, e.g. {field.key} = {quote(field.example or 'text')}.")
-    if field.required and not raw.strip():
-        raise InputError(f"{field.name}: {quote(raw)} is empty; expected a quoted string, "
-                         f"e.g. {field.key} = {quote(field.example)}.")
-    return raw
-
-
-def _severity(field: Field, raw: Any) -> str:
-    if raw not in SEVERITIES:
-        raise InputError(f"{field.name}: {quote(raw)} is not a severity; expected "
-                         f"{field.noun}.")
-    return raw
-
-
-def _convert(field: Field, raw: Any) -> Any:
-    """A TOML value checked against its field and converted to SI."""
-    if field.kind == "string":
-        return _string(field, raw)
-    if field.kind == "integer":
-        return _integer_pair(field, raw) if field.shape == INTEGER_PAIR else _integer(field, raw)
-    if field.kind == "severity":
-        return _severity(field, raw)
-    if field.kind == "choice":
-        return _choice(field, raw)
-    if field.shape == PAIR:
-        return _pair(field, raw)
-    if field.shape == LIST:
-        return _list(field, raw)
-    if field.shape == MATRIX or (field.shape == SCALAR_OR_MATRIX and isinstance(raw, list)):
-        return _table(field, raw)
-    value = _quantity(field, raw, field.name)
-    return value * np.eye(2) if field.shape == SCALAR_OR_MATRIX else value
-
-
-def _values(data: dict) -> tuple[dict[str, Any], dict[str, str | None]]:
-    """All fields by "section.key", converted, left-out keys taking their default or None,
-    and for an array section the list of its entries, each a dict by key; and the variant
-    (form or type) of each section, None when it has none or is absent."""
-    values: dict[str, Any] = {}
-    variants: dict[str, str | None] = {}
-    for section in SECTIONS:
-        table = data.get(section.name)
-        if section.array:
-            values[section.name] = [_table_values(section, entry, data,
-                                                  f"{section.name}[{i}]")[0]
-                                    for i, entry in enumerate(table or [], start=1)]
-            variants[section.name] = None
-            continue
-        own, variants[section.name] = _table_values(section, table, data, section.name)
-        values.update({f"{section.name}.{key}": value for key, value in own.items()})
-    for field in SCHEMA:
-        if field.required_when is None or values[field.name] is not None:
-            continue
-        section, forms, words = field.required_when
-        excluded = field.not_with is not None and field.not_with[0] in data
-        if field.section in data and variants[section] in forms and not excluded:
-            raise InputError(f"{field.name}: required key is missing with {words}; expected "
-                             f"{field.noun}, e.g. {field.key} = {quote(field.example)}.")
-    return values, variants
-
-
-def _table_values(section: Section, table: dict | None, data: dict, label: str
-                  ) -> tuple[dict[str, Any], str | None]:
-    """The fields of one table of a section (None when absent) by key, converted, left-out
-    keys taking their default or None; and the table's variant. Messages name the table
-    as ``label`` ("disk[2]" for an entry of an array)."""
-    values: dict[str, Any] = {}
-    if table is not None:
-        _check_keys(section, table, label)
-    variant = None if table is None else _variant(section.name, table)
-    for field in _fields(section.name):
-        key = field.key
-        if label != section.name:
-            field = replace(field, section=label)
-        if field.form is not None and field.form != variant:
-            continue
-        if field.not_with is not None and field.not_with[0] in data:
-            if table is not None and key in table:
-                raise InputError(f"{field.name}: not used with [{field.not_with[0]}]; "
-                                 f"{field.not_with[1]}.")
-            values[key] = None
-            continue
-        if field.with_section is not None and field.with_section not in data:
-            if table is not None and key in table:
-                raise InputError(f"{field.name}: only used with [{field.with_section}]; "
-                                 f"leave {key} out, or give [{field.with_section}].")
-            values[key] = None if field.default is None else _convert(field, field.default)
-            continue
-        if table is not None and not field.used_by(variant):
-            if key in table:
-                raise _not_used(field, variant, table)
-            values[key] = None
-            continue
-        default = field.default_for(variant)
-        if table is not None and key in table:
-            values[key] = _convert(field, table[key])
-        elif table is not None and field.is_required(variant):
-            where = (f" with [{field.with_section}]" if field.with_section
-                     else "" if field.required else _for(section.name, variant))
-            raise InputError(f"{field.name}: required key is missing{where}"
-                             f"; expected {field.noun}, e.g. {key} = "
-                             f"{quote(field.example)}.")
-        elif default is not None and field.used_by(variant):
-            values[key] = _convert(field, default)
-        else:
-            values[key] = None
-    return values, variant
-
-
-def _for(section: str, variant: str) -> str:
-    """' for a three_lobe bearing', ' in the kinematic form'."""
-    if _type_field(section) is not None:
-        return f" for {_article(variant)} {section}"
-    return f" in the {variant} form"
-
 
 def _film(values: dict[str, Any], speed: float, whirl_ratio: float | None) -> FilmCoefficients:
     whirl_freq = None if whirl_ratio is None else whirl_ratio * speed
@@ -1314,13 +309,6 @@ def _read_only(a: np.ndarray | None) -> np.ndarray | None:
     if a is not None:
         a.setflags(write=False)
     return a
-
-
-def _raw(data: dict, name: str) -> Any:
-    """The value of "section.key" as written in the file."""
-    section, key = name.split(".")
-    return data[section][key]
-
 
 def _fluid(form: str, values: dict[str, Any], data: dict) -> Oil | Gas:
     """The lubricant of [lubricant], in any of its forms: an oil or a gas."""
@@ -1344,7 +332,7 @@ def _fluid(form: str, values: dict[str, Any], data: dict) -> Oil | Gas:
                          f'data sheet, e.g. viscosity_100C = "5.4 cSt".')
     if nu_100 is not None and not nu_100 < grade * 1e-6:
         raise InputError(f"lubricant.viscosity_100C: "
-                         f"{quote(_raw(data, 'lubricant.viscosity_100C'))} is not below the "
+                         f"{quote(raw_value(data, 'lubricant.viscosity_100C'))} is not below the "
                          f"{grade} cSt at 40 degC of ISO VG {grade}; expected the kinematic "
                          f"viscosity at 100 degC, which is smaller.")
     return Oil.iso_vg(grade, temperature, density, nu_100)
@@ -1357,7 +345,7 @@ def _geometry(kind: str, values: dict[str, Any], data: dict) -> BearingGeometry:
 
     L, D, c = v("length"), v("diameter"), v("clearance")
     if not c < 0.05 * D:
-        raise InputError(f"bearing.clearance: {quote(_raw(data, 'bearing.clearance'))} is out "
+        raise InputError(f"bearing.clearance: {quote(raw_value(data, 'bearing.clearance'))} is out "
                          f"of range; expected a length below 0.05 D = "
                          f"{format_quantity(0.05 * D, 'mm')} (c/D < 0.05).")
     if kind == "plain":
@@ -1367,22 +355,22 @@ def _geometry(kind: str, values: dict[str, Any], data: dict) -> BearingGeometry:
     if kind == "partial_arc":
         start, end = v("arc_start"), v("arc_end")
         if not 0 < end - start <= 2 * math.pi + 1e-12:
-            raise InputError(f"bearing.arc_end: {quote(_raw(data, 'bearing.arc_end'))} does "
+            raise InputError(f"bearing.arc_end: {quote(raw_value(data, 'bearing.arc_end'))} does "
                              f"not close an arc from arc_start = "
-                             f"{quote(_raw(data, 'bearing.arc_start'))}; expected an angle "
+                             f"{quote(raw_value(data, 'bearing.arc_start'))}; expected an angle "
                              f"after arc_start and at most 360 deg beyond it.")
         return BearingGeometry.partial_arc(L, D, c, start, end)
     width, pressure = v("groove_width"), v("supply_pressure")
-    count = v("grooves") if kind == "axial_groove" else 2 if kind in _GROOVED else _LOBES[kind]
+    count = v("grooves") if kind == "axial_groove" else 2 if kind in GROOVED_TYPES else _LOBES[kind]
     if count * width >= 2 * math.pi:
-        what = "grooves" if kind in _GROOVED else "lobe junctions"
-        default = next(f for f in _fields("bearing") if f.key == "groove_width").default
+        what = "grooves" if kind in GROOVED_TYPES else "lobe junctions"
+        default = next(f for f in fields_of("bearing") if f.key == "groove_width").default
         written = quote(data["bearing"].get("groove_width", default))
         raise InputError(f"bearing.groove_width: {written} is too wide for {count} {what}; "
                          f"expected {count} x groove_width below 360 deg.")
-    if kind in _LOBED and width == 0 and pressure > 0:
+    if kind in LOBED_TYPES and width == 0 and pressure > 0:
         raise InputError(f"bearing.supply_pressure: "
-                         f"{quote(_raw(data, 'bearing.supply_pressure'))} is given but the "
+                         f"{quote(raw_value(data, 'bearing.supply_pressure'))} is given but the "
                          f"{kind} bearing has no grooves; give bearing.groove_width for "
                          f"grooves at the lobe junctions, or leave supply_pressure out.")
     if kind == "axial_groove":
@@ -1402,28 +390,6 @@ def _geometry(kind: str, values: dict[str, Any], data: dict) -> BearingGeometry:
                    "four_lobe": BearingGeometry.four_lobe}[kind]
     return constructor(L, D, c, preload, offset=offset, **lobed)
 
-
-@dataclass(frozen=True)
-class _GasEquilibrium(Equilibrium):
-    """The equilibrium of a gas film, with the attitude angle found from the load and the
-    journal position (a :class:`~stabkit.film.compressible.GasFilmSolution` has no
-    attitude angle of its own, which :attr:`Equilibrium.attitude_angle` asks for)."""
-
-    @property
-    def attitude_angle(self) -> float:
-        """Angle from the load to the line of centres in the direction of rotation [rad]."""
-        load_dir = math.atan2(self.load[1], self.load[0])
-        ecc_dir = math.atan2(self.eccentricity[1], self.eccentricity[0])
-        return (ecc_dir - load_dir + math.pi) % (2 * math.pi) - math.pi
-
-
-def _with_attitude(eq: Equilibrium) -> Equilibrium:
-    """``eq``, as a :class:`_GasEquilibrium` when its film solution has no attitude angle."""
-    if hasattr(eq.solution, "attitude_angle"):
-        return eq
-    return _GasEquilibrium(**{f.name: getattr(eq, f.name) for f in fields(eq)})
-
-
 def _wave(values: dict[str, Any], data: dict) -> BearingGeometry:
     """The wave-shaped bore of a ``type = "wave"`` bearing, checked against its limits."""
     def v(key: str) -> Any:
@@ -1431,81 +397,18 @@ def _wave(values: dict[str, Any], data: dict) -> BearingGeometry:
 
     c, amplitude, waves, width = v("clearance"), v("amplitude"), v("waves"), v("groove_width")
     if not amplitude < c:
-        raise InputError(f"bearing.amplitude: {quote(_raw(data, 'bearing.amplitude'))} is out "
+        raise InputError(f"bearing.amplitude: {quote(raw_value(data, 'bearing.amplitude'))} is out "
                          f"of range; expected a length below the clearance c = "
                          f"{format_quantity(c, 'um')} (0 < a_w < c).")
     diverging = math.pi / waves           # from a smallest film to the next largest
     if width > diverging * (1 + 1e-12):
-        field = next(f for f in _fields("bearing") if f.key == "groove_width")
+        field = next(f for f in fields_of("bearing") if f.key == "groove_width")
         written = quote(data["bearing"].get("groove_width", field.default_for("wave")))
         raise InputError(f"bearing.groove_width: {written} is too wide for {waves} waves; "
                          f"expected at most the diverging part of a wave, 180 deg / "
                          f"{waves} = {format_quantity(diverging, 'deg')}.")
     return BearingGeometry.wave(v("length"), v("diameter"), c, amplitude, waves,
                                 min(width, diverging), v("groove_position"), v("first_max"))
-
-
-def _bearing(values: dict[str, Any], variants: dict[str, str | None], data: dict,
-             speed: float, whirl_ratio: float | None, load: float | None, angle: float,
-             load_name: str, load_text: str
-             ) -> tuple[JournalBearing, Equilibrium | None, FilmCoefficients]:
-    """The journal bearing of [bearing] and [lubricant] and its film: under the load [N]
-    at ``angle`` [rad], or for a gas without a load with the journal centred (no
-    equilibrium, None); ``load_name`` is the field messages name for the load and
-    ``load_text`` the load as they show it."""
-    kind = variants["bearing"]
-    grid = values["bearing.grid"]
-    if grid is not None and grid[0] < 8:
-        raise InputError(f"bearing.grid[0]: {grid[0]} is out of range; expected at least 8 "
-                         f"cells around the circumference.")
-    try:
-        geometry = _geometry(kind, values, data)
-    except InputError as err:
-        if str(err).startswith("bearing."):
-            raise
-        raise InputError(f"bearing: {err}") from None
-    fluid = _fluid(variants["lubricant"], values, data)
-    gas = isinstance(fluid, Gas)
-    options: dict[str, Any] = {"grid": DEFAULT_GRID if grid is None else grid}
-    if gas:
-        options["ambient_pressure"] = values["lubricant.ambient_pressure"]
-    bearing = JournalBearing(geometry, fluid, **options)
-    # a gas film depends on the whirl frequency (required with a gas by the schema); an
-    # oil film only records it
-    whirl_freq = None if whirl_ratio is None else whirl_ratio * speed
-    where = f"at {format_quantity(speed, 'rpm')}"
-    if load is not None:
-        where = f"under {load_text} {where}"
-    eq = None
-    try:
-        if load is not None:
-            vector = (load * math.cos(angle), load * math.sin(angle))
-            eq = _with_attitude(bearing.equilibrium(vector, speed))
-        # the same coefficients as bearing.coefficients(speed, whirl_freq, load=load),
-        # without a second Newton solve for the equilibrium
-        position = (0.0, 0.0) if eq is None else eq.eccentricity
-        film = bearing.coefficients(speed, whirl_freq, eccentricity=position)
-    except ConvergenceError as err:
-        if eq is not None or load is None:
-            raise InputError(f"bearing: the {'gas' if gas else 'oil'} film cannot be solved "
-                             f"{where} ({err}).") from None
-        raise InputError(f"{load_name}: the bearing finds no static equilibrium "
-                         f"{where}: {err}.") from None
-    except InputError as err:
-        raise InputError(f"bearing: the film cannot be solved ({err})") from None
-    except RuntimeError as err:
-        if not gas:
-            raise
-        # near the bore the gas solver's sparse LU may find its Jacobian singular (scipy
-        # raises a plain RuntimeError), on the way to the equilibrium or at it
-        if load is None:
-            raise InputError(f"bearing: the gas film cannot be solved {where} (the film "
-                             f"solver failed: {err}).") from None
-        raise InputError(f"{load_name}: the gas film cannot be solved {where} (the film "
-                         f"solver failed: {err}); a smaller load keeps the journal further "
-                         f"from the bore.") from None
-    return bearing, eq, film
-
 
 def _node(name: str, raw: int, n_nodes: int) -> int:
     """A node numbered from 1 in the file, checked against the shaft, from 0."""
@@ -1522,14 +425,14 @@ def _shaft(values: dict[str, Any], variants: dict[str, str | None], data: dict) 
 
     outer, inner = v("diameter"), v("inner_diameter")
     if not inner < outer:
-        raise InputError(f"shaft.inner_diameter: {quote(_raw(data, 'shaft.inner_diameter'))} "
+        raise InputError(f"shaft.inner_diameter: {quote(raw_value(data, 'shaft.inner_diameter'))} "
                          f"is out of range; expected a length below shaft.diameter = "
-                         f"{quote(_raw(data, 'shaft.diameter'))}.")
+                         f"{quote(raw_value(data, 'shaft.diameter'))}.")
     material = Material(v("youngs_modulus"), v("density"), poisson_ratio=v("poisson_ratio"))
     if variants["shaft"] == "uniform":
         return Shaft.uniform(v("length"), outer, v("elements"), inner_diameter=inner,
                              material=material)
-    nodes, raw = v("nodes"), _raw(data, "shaft.nodes")
+    nodes, raw = v("nodes"), raw_value(data, "shaft.nodes")
     if len(nodes) < 2:
         raise InputError(f"shaft.nodes: {quote(raw)} has one node; expected at least two "
                          f"axial positions, e.g. {quote(['0 mm', '700 mm'])}.")
@@ -1550,7 +453,7 @@ def _flexible(values: dict[str, Any], variants: dict[str, str | None], data: dic
     first, second = (_node(f"shaft.bearing_nodes[{i}]", j, n)
                      for i, j in enumerate(values["shaft.bearing_nodes"]))
     if first == second:
-        raise InputError(f"shaft.bearing_nodes: {quote(_raw(data, 'shaft.bearing_nodes'))} "
+        raise InputError(f"shaft.bearing_nodes: {quote(raw_value(data, 'shaft.bearing_nodes'))} "
                          f"names node {first + 1} twice; expected two different nodes, one "
                          f"for each bearing.")
     disks, unbalance, forces = [], [], []
@@ -1566,7 +469,7 @@ def _flexible(values: dict[str, Any], variants: dict[str, str | None], data: dic
                                  f"= {quote(raw['diameter'])}.")
             raise InputError(f"disk[{i}].diameter: {quote(raw['diameter'])} is out of range; "
                              f"expected a length above its bore, the shaft diameter "
-                             f"{quote(_raw(data, 'shaft.diameter'))} unless "
+                             f"{quote(raw_value(data, 'shaft.diameter'))} unless "
                              f"disk[{i}].inner_diameter is given.")
         density = shaft.material[0].density if entry["density"] is None else entry["density"]
         disks.append(Disk.from_geometry(node, outer, entry["length"], inner_diameter=inner,
@@ -1595,7 +498,7 @@ def _nonlinear(values: dict[str, Any], data: dict, n_nodes: int, first_bearing: 
 
     speeds, duration, revolutions, grid = (v(key) for key in ("speeds", "duration",
                                                               "revolutions", "grid"))
-    if grid[0] < 12:
+    if grid is not None and grid[0] < 12:
         raise InputError(f"nonlinear_check.grid[0]: {grid[0]} is out of range; expected at "
                          f"least 12 cells around the circumference.")
     slowest = min(speeds)
@@ -1611,16 +514,31 @@ def _nonlinear(values: dict[str, Any], data: dict, n_nodes: int, first_bearing: 
     return NonlinearCheckSettings(speeds, duration, revolutions, node, grid)
 
 
+def _bearing_spec(values: dict[str, Any], variants: dict[str, str | None], data: dict
+                  ) -> BearingSpec:
+    """The bearing of [bearing] and [lubricant]: its bore, lubricant and grid checked."""
+    kind = variants["bearing"]
+    grid = values["bearing.grid"]
+    if grid is not None and grid[0] < 8:
+        raise InputError(f"bearing.grid[0]: {grid[0]} is out of range; expected at least 8 "
+                         f"cells around the circumference.")
+    try:
+        geometry = _geometry(kind, values, data)
+    except InputError as err:
+        if str(err).startswith("bearing."):
+            raise
+        raise InputError(f"bearing: {err}") from None
+    fluid = _fluid(variants["lubricant"], values, data)
+    ambient = values["lubricant.ambient_pressure"] if isinstance(fluid, Gas) else None
+    return BearingSpec(kind, geometry, fluid, grid, ambient)
+
+
 def parse_design(text: str, source: str = "<string>") -> Design:
     """Validate the text of a design file and build the :class:`Design`.
 
-    With ``[bearing]`` the film is solved here: the static equilibrium under
-    ``operating.load`` at ``operating.speed`` and the coefficients there
-    (:meth:`stabkit.bearing.JournalBearing.coefficients`), a fraction of a second on the
-    default grid. A gas film's coefficients are taken at the whirl frequency
-    ``operating.whirl_ratio * operating.speed``, at the equilibrium under the load or,
-    without ``operating.load``, with the journal centred. With ``[shaft]`` the FE rotor is
-    built and the oil film solved under the mean bearing load, half its static force.
+    Nothing is solved: a ``[bearing]`` becomes a :class:`BearingSpec` whose film a
+    :class:`stabkit.study.Study` solves; with ``[shaft]`` the FE rotor is built and its
+    mean bearing load, half its static force, becomes :attr:`Design.load`.
 
     Parameters
     ----------
@@ -1644,16 +562,15 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         together or neither, [rotor] and [shaft] together or neither, [shaft] without an
         oil [bearing], [[disk]] or [nonlinear_check] without [shaft], a [disk] written as
         one table, nodes outside the shaft, keys that the bearing type does not use, keys
-        of an oil and a gas in one [lubricant], a gas without operating.whirl_ratio or an
-        oil without operating.load, and a load under which the bearing has no equilibrium
-        (named as operating.load, or as shaft for the load of a flexible rotor).
+        of an oil and a gas in one [lubricant], and a gas without operating.whirl_ratio or
+        an oil without operating.load.
     """
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise InputError(f"{source}: invalid TOML: {err}.") from None
-    _check_sections(data)
-    values, variants = _values(data)
+    check_sections(data)
+    values, variants = field_values(data)
     speed = values["operating.speed"]
     whirl_ratio = values["operating.whirl_ratio"]
     rules = {rule: values[f"rules.{rule}"] for rule in RULE_NAMES
@@ -1664,23 +581,19 @@ def parse_design(text: str, source: str = "<string>") -> Design:
                          f"{limits['support_stiffness_ratio_advice']:g} is above "
                          f"rules.support_stiffness_ratio_max = "
                          f"{limits['support_stiffness_ratio_max']:g}.")
-    bearing = eq = None
     flexible: dict[str, Any] = {}
     mass, bearings = values["rotor.mass"], values["rotor.bearings"]
     load, angle = values["operating.load"], values["operating.load_angle"]
-    load_name, load_text = "operating.load", quote(data["operating"].get("load"))
+    load_field, load_text = "operating.load", quote(data["operating"].get("load"))
     if "shaft" in data:
         flexible = _flexible(values, variants, data)
         mass, bearings = flexible["fe_rotor"].mass, 2
         # the mean bearing reaction: half the total static force, along -y
         load, angle = -0.5 * float(np.sum(flexible["static_force"][1::4])), -0.5 * math.pi
-        load_name, load_text = "shaft", (f"the rotor's mean bearing load "
-                                         f"{format_quantity(load, 'N')}")
-    if "bearing" in data:
-        bearing, eq, film = _bearing(values, variants, data, speed, whirl_ratio, load, angle,
-                                     load_name, load_text)
-    else:
-        film = _film(values, speed, whirl_ratio)
+        load_field, load_text = "shaft", (f"the rotor's mean bearing load "
+                                          f"{format_quantity(load, 'N')}")
+    bearing = _bearing_spec(values, variants, data) if "bearing" in data else None
+    film = None if bearing is not None else _film(values, speed, whirl_ratio)
     return Design(
         name=values["design.name"], description=values["design.description"],
         rotor_mass=mass, bearings=bearings, speed=speed,
@@ -1690,9 +603,8 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         support_damping=_read_only(values["support.damping"]),
         map_K_e=values["map.K_e"], map_C_e=values["map.C_e"],
         map_points=values["map.points"], rules=rules, rule_limits=limits, source=source,
-        bearing=bearing, bearing_type=variants["bearing"],
-        load=load, load_angle=angle,
-        equilibrium=eq, speed_range=values["operating.speed_range"],
+        bearing=bearing, load=load, load_angle=angle, load_field=load_field,
+        load_text=load_text, speed_range=values["operating.speed_range"],
         operating_range=values["operating.operating_range"], **flexible,
     )
 

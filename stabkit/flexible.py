@@ -25,25 +25,23 @@ References
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .bearing import JournalBearing
 from .campbell import CampbellDiagram
 from .errors import InputError
 from .errors import positive as _positive
-from .fe import FECampbell, FEMode, FEModes, FERotor, fe_rotor_bearing_model
+from .fe import FECampbell, FEMode, FEModes, FERotor, Unbalance, fe_rotor_bearing_model
 from .film.coefficients import FilmCoefficients
 from .progress import progress
 from .stability import ThresholdSpeed, threshold_speed
 from .threads import one_blas_thread
 from .threshold import OnsetMargin
 from .transient import TransientModel
-
-if TYPE_CHECKING:
-    from .design import Design
 
 __all__ = ["FlexibleRotorSystem", "FlexibleSpeedSystem", "FlexibleStability",
            "flexible_stability"]
@@ -95,30 +93,56 @@ class FlexibleRotorSystem:
 
 @dataclass(eq=False)
 class FlexibleSpeedSystem:
-    """The flexible rotor of a design at any speed, its films solved once per speed.
+    """An FE rotor on its oil bearings at any speed, its films solved once per speed.
 
     Parameters
     ----------
-    design : Design
-        A design with ``[shaft]``.
+    rotor : FERotor
+        The rotor.
+    bearings : mapping int -> JournalBearing
+        The oil bearing at each bearing node (from 0).
+    static_force : numpy.ndarray
+        Static force vector of the rotor (n_dof,) [N, N m], whose reactions the bearings
+        carry.
+    unbalance : tuple of Unbalance
+        Unbalances turning with the shaft (of the transient models, :meth:`transient_model`).
+    film_grid : (int, int)
+        Film grid of the linearised films at each speed (cells around the circumference,
+        over half the length), usually the bearings' own.
+    bush_mass : float, optional
+        Mass of a floating bush round each bearing [kg]; None for rigid housings.
+    support_stiffness, support_damping : array_like (2, 2), optional
+        Support between each bush and the housing [N/m], [N s/m], given with ``bush_mass``.
     models : dict
-        Speed [rad/s] -> TransientModel on the bearing's own grid (the cache; its static
+        Speed [rad/s] -> TransientModel on ``film_grid`` (the cache; its static
         equilibrium is solved when first asked for).
     """
 
-    design: Design
+    rotor: FERotor
+    bearings: Mapping[int, JournalBearing]
+    static_force: np.ndarray
+    unbalance: tuple[Unbalance, ...]
+    film_grid: tuple[int, int]
+    bush_mass: float | None = None
+    support_stiffness: np.ndarray | None = None
+    support_damping: np.ndarray | None = None
     models: dict = field(default_factory=dict)
 
-    def __post_init__(self) -> None:
-        if getattr(self.design, "fe_rotor", None) is None:
-            raise InputError("[shaft]: the design has no flexible rotor; describe it in "
-                             "[shaft] instead of [rotor].")
+    def transient_model(self, speed: float, grid: tuple[int, int] | None
+                        ) -> TransientModel:
+        """The rotor on the nonlinear films of its bearings at ``speed`` [rad/s], the films
+        on ``grid`` (None: the bearings' own), in their bushes if they float."""
+        bush = {} if self.bush_mass is None else {
+            "bush_mass": self.bush_mass, "support_stiffness": self.support_stiffness,
+            "support_damping": self.support_damping}
+        return TransientModel(self.rotor, speed, dict(self.bearings), self.static_force,
+                              self.unbalance, grid, **bush)
 
     def at(self, speed: float) -> FlexibleRotorSystem:
         """The rotor on its films at ``speed`` [rad/s]."""
         w = _positive("speed", speed, "rad/s")
         if w not in self.models:
-            self.models[w] = self.design.transient_model(w, grid=self.design.bearing.grid)
+            self.models[w] = self.transient_model(w, self.film_grid)
         return FlexibleRotorSystem(self.models[w])
 
 
@@ -243,17 +267,20 @@ def _describe(mode: FEMode) -> str:
             f"largest at node {int(np.argmax(amp)) + 1}")
 
 
-def flexible_stability(design: Design, speed_range=None, points: int = 8,
-                       campbell_points: int = 25, count: int = 8) -> FlexibleStability:
+def flexible_stability(system: FlexibleSpeedSystem, design_speed: float, speed_range=None,
+                       points: int = 8, campbell_points: int = 25,
+                       count: int = 8) -> FlexibleStability:
     """Onset speed, whirl frequency, critical mode and margin of a flexible rotor.
 
     Parameters
     ----------
-    design : Design
-        A design with ``[shaft]``.
+    system : FlexibleSpeedSystem
+        The rotor on its bearings over speed (:attr:`stabkit.study.Study.flexible_system`
+        of a design with ``[shaft]``).
+    design_speed : float
+        Operating speed [rad/s].
     speed_range : (float, float), optional
-        Speeds to search [rad/s]; ``operating.speed_range``, or 0.05 to 3 times the design
-        speed.
+        Speeds to search [rad/s]; 0.05 to 3 times the design speed by default.
     points : int
         Starting grid of the threshold search.
     campbell_points : int
@@ -267,10 +294,9 @@ def flexible_stability(design: Design, speed_range=None, points: int = 8,
     FlexibleStability
     """
     t0 = time.perf_counter()
-    system = FlexibleSpeedSystem(design)
-    w = design.speed
+    w = _positive("design speed", design_speed, "rad/s")
     if speed_range is None:
-        speed_range = design.speed_range or (0.05 * w, 3.0 * w)
+        speed_range = (0.05 * w, 3.0 * w)
     lo, hi = (float(v) for v in speed_range)
     if int(campbell_points) != campbell_points or campbell_points < 2:
         raise InputError(f"campbell_points must be an integer >= 2, got {campbell_points}.")

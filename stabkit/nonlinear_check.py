@@ -43,19 +43,16 @@ import time as _time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .errors import InputError, JournalContact
 from .errors import positive as _positive
 from .film.geometry import BearingGeometry
+from .flexible import FlexibleSpeedSystem
 from .film.incompressible import minimum_film_thickness
 from .spectrum import Orbit, plot_comparison
-from .transient import TransientModel, TransientResult
-
-if TYPE_CHECKING:
-    from .design import Design
+from .transient import TRANSIENT_GRID, TransientModel, TransientResult
 
 __all__ = ["NonlinearCheck", "SpeedCheck", "check_speed", "nonlinear_check"]
 
@@ -373,25 +370,31 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
                       getattr(bearing, "geometry", None), tol, zeta)
 
 
-def nonlinear_check(design: Design, speeds: Sequence[float] | None = None,
-                    duration: float | None = None, *, node: int | None = None,
-                    revolutions: int | None = None, tolerance: float = 0.1,
+def nonlinear_check(system: FlexibleSpeedSystem, speeds: Sequence[float], duration: float,
+                    *, node: int | None = None, revolutions: int = 10,
+                    tolerance: float = 0.1, grid: tuple[int, int] | None = TRANSIENT_GRID,
                     **simulate) -> NonlinearCheck:
-    """The nonlinear check of a design with a flexible rotor (``[shaft]``).
+    """The nonlinear check of a flexible rotor on its oil bearings.
 
     Parameters
     ----------
-    design : Design
-        A design with ``[shaft]`` (:meth:`Design.transient_model`).
-    speeds : sequence of float, optional
-        Shaft speeds [rad/s]; those of ``[nonlinear_check]`` by default.
-    duration : float, optional
-        Simulated time of each run [s]; ``nonlinear_check.duration`` by default.
-    node, revolutions : int, optional
-        Node of the orbits (from 0) and the revolutions that make them; the design's by
-        default.
+    system : FlexibleSpeedSystem
+        The rotor on its bearings (:attr:`stabkit.study.Study.flexible_system` of a design
+        with ``[shaft]``), whose :meth:`~FlexibleSpeedSystem.transient_model` is integrated
+        at each speed.
+    speeds : sequence of float
+        Shaft speeds [rad/s].
+    duration : float
+        Simulated time of each run [s].
+    node : int, optional
+        Node of the orbits (from 0); the first bearing node by default.
+    revolutions : int
+        Revolutions at the end of each run that make the orbit.
     tolerance : float
         Agreement tolerance [-] (module docstring).
+    grid : (int, int) or None
+        Film grid of the transient (:data:`~stabkit.transient.TRANSIENT_GRID`); None keeps
+        the bearings' own.
     **simulate
         Further arguments of :meth:`TransientModel.simulate`.
 
@@ -399,20 +402,9 @@ def nonlinear_check(design: Design, speeds: Sequence[float] | None = None,
     -------
     NonlinearCheck
     """
-    settings = design.nonlinear
-    if settings is None and (speeds is None or duration is None):
-        raise InputError("the design has no [nonlinear_check]: give the speeds and the "
-                         "duration.")
-    speeds = settings.speeds if speeds is None else tuple(speeds)
-    duration = settings.duration if duration is None else duration
-    node = settings.node if node is None and settings is not None else node
-    revolutions = (settings.revolutions if settings is not None else 10) \
-        if revolutions is None else revolutions
-    grid = None if settings is None else settings.grid
     t0 = _time.perf_counter()
-    points = tuple(check_speed(design.transient_model(w, grid), duration, node=node,
+    points = tuple(check_speed(system.transient_model(w, grid), duration, node=node,
                                revolutions=revolutions, tolerance=tolerance, **simulate)
                    for w in speeds)
     return NonlinearCheck(points, float(duration), float(tolerance),
                           _time.perf_counter() - t0)
-

@@ -1,12 +1,22 @@
 """The stability-threshold report of a design: one self-contained HTML file and a JSON file.
 
-:func:`build_report` runs the analyses of a design file (design rules and the damping at
-the design point, the iso-damping map with its optimum, the film coefficients against
-speed, the threshold speed with the Campbell diagram and root locus, the recommended
-support) and keeps every number; :meth:`Report.html` lays them out with the figures
-embedded as PNG data, so the page needs no network and prints to PDF from a browser;
-:func:`write_report` writes both files atomically (temporary files renamed into place only
-when everything has been computed and written).
+:func:`build_report` lays out the :class:`~stabkit.study.StudyResult` of a design's study
+(design rules and the damping at the design point, the iso-damping map, the film
+coefficients against speed, the threshold speed with the Campbell diagram and root locus,
+the recommended support within the rules, the nonlinear check) and keeps every number;
+:meth:`Report.html` lays them out with the figures embedded as PNG data, so the page needs
+no network and prints to PDF from a browser; :func:`write_report` writes both files
+atomically (temporary files renamed into place only when everything has been computed and
+written). The report computes nothing: the numbers are the study's.
+
+Examples
+--------
+>>> from stabkit import Study, load_design
+>>> from stabkit.examples import bundled_example
+>>> from stabkit.report import build_report
+>>> result = Study(load_design(bundled_example("spindle"))).run()    # doctest: +SKIP
+>>> build_report(result).summary_lines()[0]                         # doctest: +SKIP
+'Is it stable? Yes at 500,000 rpm: ...'
 
 References
 ----------
@@ -31,7 +41,9 @@ import numpy as np
 from .design import Design
 from .errors import InputError
 from .files import replacing
-from .rules import DesignCheck, rule_box
+from .flexible import FlexibleStability
+from .study import FilmsOverSpeed, StudyResult, jsonable
+from .version import __version__
 
 __all__ = ["Report", "build_report", "write_report"]
 
@@ -56,8 +68,6 @@ REFERENCES = [
 
 
 def _versions() -> dict:
-    from . import __version__
-
     out = {"python": platform.python_version(), "stabkit": __version__}
     for name in _PACKAGES[1:]:
         try:
@@ -77,31 +87,14 @@ def _png(fig) -> str:
     return base64.b64encode(buf.getvalue()).decode("ascii")
 
 
-def _jsonable(value):
-    """Plain JSON values: numpy scalars and arrays to Python, non-finite floats to None."""
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _jsonable(value.tolist())
-    if isinstance(value, (np.floating, float)):
-        return float(value) if np.isfinite(value) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, np.bool_):
-        return bool(value)
-    return value
-
-
 @dataclass(frozen=True)
 class Report:
     """Everything a stability-threshold report shows.
 
     Attributes
     ----------
-    design : Design
-        The design analysed.
+    result : StudyResult
+        The study rendered.
     data : dict
         Every number of the report (JSON-ready; speeds in rpm, frequencies in Hz, SI
         otherwise).
@@ -109,13 +102,18 @@ class Report:
         Figure name -> base64 PNG.
     """
 
-    design: Design
+    result: StudyResult
     data: dict
     figures: dict = field(repr=False)
 
+    @property
+    def design(self) -> Design:
+        """The design studied."""
+        return self.result.design
+
     def to_json(self) -> str:
         """The numbers as JSON."""
-        return json.dumps(_jsonable(self.data), indent=2, allow_nan=False)
+        return json.dumps(jsonable(self.data), indent=2, allow_nan=False)
 
     def html(self) -> str:
         """The report as one self-contained HTML page."""
@@ -126,14 +124,14 @@ class Report:
         return [f"{q} {a} {d}" for q, a, d, _ in verdict(self.data, self.design.speed)]
 
 
-# --------------------------------------------------------------------------- computing
+# --------------------------------------------------------------------------- the numbers
 
-def _film_table(films, whirl_ratio: float | None = None) -> dict | None:
-    """Film coefficients at every speed solved: (speed [rad/s], FilmCoefficients) pairs."""
+def _film_table(films: FilmsOverSpeed) -> dict | None:
+    """Film coefficients at every speed solved, as table rows (speeds in rpm)."""
     rows = [{"speed_rpm": w * _RPM, "k_direct": f.k_direct, "k_cross": f.k_cross,
              "c_direct": f.c_direct, "c_cross": f.c_cross, "kappa": f.k_cross / f.k_direct}
-            for w, f in sorted(films, key=lambda p: p[0])]
-    return {"whirl_ratio": whirl_ratio, "rows": rows} if rows else None
+            for w, f in zip(films.speeds, films.films, strict=True)]
+    return {"whirl_ratio": films.whirl_ratio, "rows": rows} if rows else None
 
 
 def _film_figure(table: dict):
@@ -154,7 +152,8 @@ def _film_figure(table: dict):
     return fig
 
 
-def _warnings(design: Design, check: DesignCheck, speed_system) -> list[str]:
+def _warnings(result: StudyResult) -> list[str]:
+    design, check = result.design, result.check
     out = ["Linear model: the film is replaced by its stiffness and damping about the "
            "static position, valid for whirl amplitudes small against the clearance; beyond "
            "the threshold the orbit grows until nonlinear film forces limit it, which this "
@@ -166,11 +165,10 @@ def _warnings(design: Design, check: DesignCheck, speed_system) -> list[str]:
         if design.load is None:
             out.append("No static load given: the gas film is solved with the journal "
                        "centred (the rotor weight is neglected).")
-        errors = [m.fit_error for _, m in speed_system.cache.films.values()
-                  if m is not None] if speed_system is not None else []
-        if errors and max(errors) > 5e-3:
+        error = result.impedance_fit_error
+        if error is not None and error > 5e-3:
             out.append(f"The rational fit of the gas-film impedance reaches an error of "
-                       f"{100 * max(errors):.2g} % of its largest value at some speed.")
+                       f"{100 * error:.2g} % of its largest value at some speed.")
     elif design.bearing is not None:
         out.append("Oil film: laminar, isoviscous, Swift-Stieber cavitation; the solver "
                    "warns when a speed is past the laminar limit.")
@@ -192,21 +190,18 @@ def _warnings(design: Design, check: DesignCheck, speed_system) -> list[str]:
     return out
 
 
-def _recommendation(system, design: Design) -> dict:
+def _recommendation(result: StudyResult) -> dict:
     """The support of largest certified least-stable damping within the design rules' box
-    (K_e up to the stiffness limit, C_e in the damping range) at the design point."""
-    from .optimize import design_support_si
-
-    k, c = system.film.k_direct, system.film.c_direct
-    (K_lo, K_hi), (C_lo, C_hi) = rule_box(design.rule_limits)
-    best = design_support_si(system, (K_lo * k, K_hi * k), (C_lo * c, C_hi * c))
+    (K_e up to the stiffness limit, C_e in the damping range) at the design point, in
+    words, against the design's own K_e and C_e."""
+    best, groups = result.optimize, result.check.groups
     cert = float(np.min(best.certified)) if np.size(best.certified) else None
     cert = cert if cert is not None and np.isfinite(cert) else None
     short = f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m"
     details = (f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g}), within the rules' box: "
                f"least-stable damping ratio {best.value:.3g}"
                + (f", certified >= {cert:.3g}" if cert is not None else "")
-               + f"; the design has {system.groups().K_e:.3g}, {system.groups().C_e:.3g}.")
+               + f"; the design has {groups.K_e:.3g}, {groups.C_e:.3g}.")
     summary = f"{short} {details}"
     return {"method": "convex support design (positive-realness SDP, cvxpy and Clarabel) "
                       "within the rules' box", "status": best.status,
@@ -216,85 +211,61 @@ def _recommendation(system, design: Design) -> dict:
             "result": best.to_dict()}
 
 
-def _nonlinear(design: Design, figures: dict) -> tuple[dict, list[str]]:
-    """The nonlinear check of the design: its numbers, its figure (into ``figures``) and
-    a note for each speed whose nonlinear orbit is not settled."""
-    from .nonlinear_check import nonlinear_check
-
-    result = nonlinear_check(design)
-    if any(p.results for p in result.points):
-        figures["nonlinear"] = _png(result.plot())
+def _nonlinear_notes(result: StudyResult) -> list[str]:
+    """A note for each speed of the nonlinear check whose nonlinear orbit is not settled."""
     unsettled = [f'{p.speed / (2 * np.pi):.4g} Hz ({p.periodicity["nonlinear"]:.1%})'
-                 for p in result.unsettled()]
-    notes = [f"nonlinear check: the nonlinear orbit still changes over its last revolution "
-             f"at {', '.join(unsettled)}; a longer nonlinear_check.duration settles it."
-             ] if unsettled else []
-    return result.to_dict(), notes
+                 for p in result.nonlinear_check.unsettled()]
+    return [f"nonlinear check: the nonlinear orbit still changes over its last revolution "
+            f"at {', '.join(unsettled)}; a longer nonlinear_check.duration settles it."
+            ] if unsettled else []
 
 
-def build_report(design: Design, speed_system=None) -> Report:
-    """Run every analysis of a design and keep its numbers and figures.
+def build_report(result: StudyResult) -> Report:
+    """Lay out the numbers and figures of a study.
 
     Parameters
     ----------
-    design : Design
-        A design read by :func:`stabkit.design.load_design`.
-    speed_system : SpeedDependentSystem, optional
-        The design's rotor on its bearing over speed, whose film cache is reused (e.g. from
-        :func:`stabkit.cli.speed_system_from_design` in a notebook that already solved
-        films); made from the design when not given.
+    result : StudyResult
+        The result of :meth:`stabkit.study.Study.run` with at least the check; the
+        threshold, the support design (within the rules' box) and the nonlinear check
+        are shown when it has them (``Study(design).run()`` runs all that apply).
 
     Returns
     -------
     Report
     """
-    import warnings
-
-    from .cli import speed_system_from_design, system_from_design
-    from .flexible import flexible_stability
-    from .rules import check_design
-    from .threshold import threshold_summary
-
+    if result.check is None:
+        raise InputError("a report needs the design check: run the study with \"check\".")
     t0 = time.perf_counter()
-    system = system_from_design(design)
-    check = check_design(system, design.rules, design.map_K_e, design.map_C_e,
-                         design.map_points, name=design.name, limits=design.rule_limits)
-    figures, data = {}, {"design": design.to_dict(), "check": check.to_dict()}
-    speed_system_used = None
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        if design.fe_rotor is not None:
-            flexible = flexible_stability(design)
-            data["threshold"] = flexible.to_dict()
-            figures["campbell"] = _png(flexible.plot().figure)
-            figures["root_locus"] = _png(flexible.diagram.root_locus().plot().figure)
-            first = design.bearing_nodes[0]
-            data["film_table"] = _film_table(
-                [(w, flexible.system.at(w).films[first]) for w in flexible.campbell.speeds])
-        elif design.bearing is not None:
-            speed_system = speed_system or speed_system_from_design(design)
-            summary = threshold_summary(speed_system, design.speed, design.speed_range)
-            speed_system_used = speed_system
-            data["threshold"] = summary.to_dict()
-            figures["campbell"] = _png(summary.campbell.plot().figure)
-            figures["root_locus"] = _png(summary.campbell.root_locus().plot().figure)
-            data["film_table"] = _film_table(
-                [(w, f) for w, (f, _) in speed_system.cache.films.items()],
-                speed_system.whirl_ratio if design.bearing.is_gas else None)
-        if data.get("film_table"):
+    check, threshold = result.check, result.threshold
+    figures, data = {}, {"design": result.design_dict, "check": check.to_dict()}
+    if threshold is not None:
+        data["threshold"] = threshold.to_dict()
+        if isinstance(threshold, FlexibleStability):
+            diagram, campbell = threshold.diagram, threshold.plot()
+        else:
+            diagram = threshold.campbell
+            campbell = diagram.plot()
+        figures["campbell"] = _png(campbell.figure)
+        figures["root_locus"] = _png(diagram.root_locus().plot().figure)
+        data["film_table"] = _film_table(result.films_over_speed)
+        if data["film_table"]:
             figures["film"] = _png(_film_figure(data["film_table"]))
     if check.map is not None:
         figures["map"] = _png(check.map.plot().figure)
-        data["recommendation"] = _recommendation(system, design)
+    if result.optimize is not None:
+        data["recommendation"] = _recommendation(result)
     notes = []
-    if design.nonlinear is not None:
-        data["nonlinear_check"], notes = _nonlinear(design, figures)
-    data["warnings"] = _warnings(design, check, speed_system_used) + sorted(
-        {str(w.message) for w in caught}) + notes
+    if result.nonlinear_check is not None:
+        data["nonlinear_check"] = result.nonlinear_check.to_dict()
+        if any(p.results for p in result.nonlinear_check.points):
+            figures["nonlinear"] = _png(result.nonlinear_check.plot())
+        notes = _nonlinear_notes(result)
+    data["warnings"] = _warnings(result) + list(result.warnings) + notes
     data["references"] = REFERENCES
     data["versions"] = _versions()
-    data["elapsed_s"] = time.perf_counter() - t0
-    return Report(design, data, figures)
+    data["elapsed_s"] = result.elapsed + time.perf_counter() - t0
+    return Report(result, data, figures)
 
 
 # --------------------------------------------------------------------------- the page
@@ -413,10 +384,10 @@ def _design_section(report: Report) -> str:
             f"and the mean bearing load {d.load:.4g} N")))
     if d.bearing is not None:
         g = d.bearing.geometry
-        rows += [("bearing", f"{_e(d.bearing_type or g.name)}: L = {g.length * 1e3:.4g} mm, "
+        rows += [("bearing", f"{_e(d.bearing.type or g.name)}: L = {g.length * 1e3:.4g} mm, "
                              f"D = {2 * g.radius * 1e3:.4g} mm, c = {g.clearance * 1e6:.4g} µm"),
                  ("lubricant", _e(getattr(d.bearing.fluid, "name", "")))]
-    f = d.film
+    f = report.result.point.film
     rows.append(("film at the design point", f"k_ii = {f.k_direct * 1e-6:.4g} N/µm, k_ij = "
                  f"{f.k_cross * 1e-6:.4g} N/µm, c_ii = {f.c_direct:.4g} N s/m, c_ij = "
                  f"{f.c_cross:.4g} N s/m"))

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .design import SEVERITIES
+from .schema import SEVERITIES
 from .errors import InputError
 from .maps import RULE_BOX, IsoDampingMap, iso_damping_map_si
 from .models import DimensionlessGroups, RotorBearingSystem

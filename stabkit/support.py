@@ -32,7 +32,12 @@ import numpy as np
 from .errors import InputError
 from .fluids import Oil
 
-__all__ = ["SqueezeFilmDamper", "Elastomer", "HardwareOption", "SupportHardware"]
+__all__ = ["MAX_SUPPORT_STIFFNESS", "SqueezeFilmDamper", "Elastomer", "HardwareOption",
+           "SupportHardware"]
+
+#: Stiffest support accepted [N/m]: a 100 mm steel cube in compression, E A / L = 2e10 N/m,
+#: is five times softer; anything stiffer is a rigid mount (leave the bush out).
+MAX_SUPPORT_STIFFNESS = 1e11
 
 _ENDS = ("open", "sealed")
 _FILMS = ("full", "cavitated")

@@ -275,7 +275,7 @@ def _parse_text(text: str, kind: Kind, field: str) -> float:
     return result
 
 
-def parse_quantity(text: str | float, kind: str, field: str) -> float:
+def parse_quantity(text: str | float, kind: str | Kind, field: str) -> float:
     """Convert a user's quantity to an SI float.
 
     Parameters
@@ -283,8 +283,9 @@ def parse_quantity(text: str | float, kind: str, field: str) -> float:
     text : str or float
         A string "number unit" ("0.472 N/um", "40 degC"), or a bare number, which is taken
         as already in SI units. For the kind "dimensionless" the string is a plain number.
-    kind : str
-        One of the keys of :data:`KINDS` ("length", "mass", "stiffness", "speed", ...).
+    kind : str or Kind
+        One of the keys of :data:`KINDS` ("length", "mass", "stiffness", "speed", ...), or a
+        :class:`Kind` of one's own (a design file's "force").
     field : str
         Name of the field, used in error messages ("rotor.mass").
 
@@ -310,9 +311,12 @@ def parse_quantity(text: str | float, kind: str, field: str) -> float:
     >>> round(parse_quantity("500000 rpm", "speed", "operating.speed"), 4)
     52359.8776
     """
-    if kind not in KINDS:
+    if isinstance(kind, Kind):
+        spec = kind
+    elif kind in KINDS:
+        spec = KINDS[kind]
+    else:
         raise ValueError(f"unknown quantity kind {kind!r}; known kinds: {', '.join(KINDS)}.")
-    spec = KINDS[kind]
     if isinstance(text, numbers.Real) and not isinstance(text, bool):
         return _parse_number(text, spec, field)
     if isinstance(text, str):

@@ -8,7 +8,8 @@ import sys
 
 import pytest
 
-from stabkit.cli import bundled_example, main
+from stabkit.cli import main
+from stabkit.examples import bundled_example
 
 
 def test_check_passes_on_bundled_spindle(capsys):

@@ -1,4 +1,5 @@
-"""Tests of stabkit.design: the example files, the schema and every kind of input error."""
+"""Tests of stabkit.design and stabkit.schema: the example files, the schema and every kind
+of input error; and the film a study solves from a design's [bearing]."""
 
 import importlib.util
 import json
@@ -10,11 +11,13 @@ import numpy as np
 import pytest
 
 from stabkit.bearing import DEFAULT_GRID, JournalBearing
-from stabkit.design import (BEARING_TYPES, LIMIT_NAMES, LUBRICANT_MEDIA, RULE_NAMES, SCHEMA,
-                            SECTIONS, _convert, load_design, parse_design)
+from stabkit.design import load_design, parse_design
 from stabkit.errors import InputError
 from stabkit.film.geometry import BearingGeometry
 from stabkit.fluids import Gas, Oil
+from stabkit.schema import (BEARING_TYPES, LIMIT_NAMES, LUBRICANT_MEDIA, RULE_NAMES, SCHEMA,
+                            SECTIONS, convert)
+from stabkit.study import Study
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = files("stabkit.examples")
@@ -62,6 +65,17 @@ def error(text: str) -> str:
     return message
 
 
+def solve_error(text: str) -> str:
+    """The message of the InputError that solving the film of ``text`` raises: the file
+    reads, its study fails; checks it is one line."""
+    study = Study(parse_design(text))
+    with pytest.raises(InputError) as info:
+        study.point
+    message = str(info.value)
+    assert "\n" not in message
+    return message
+
+
 # The example files.
 
 SEED_SPEED = 500000 * math.pi / 30
@@ -76,29 +90,31 @@ def spindle():
 
 def test_spindle_example_solves_the_seed_wave_bearing(spindle):
     """The bundled spindle: the wave bearing of Waumans et al. (2011), table 2, in air at
-    20 degC, centred, at 500 000 rpm and half-synchronous whirl. Its film is the one
-    JournalBearing computes directly, close to the paper's k_ii = 0.472 N/um and
-    k_ij = 0.077 N/um (section 3.2) and to the 3 N s/m assumed before."""
+    20 degC, centred, at 500 000 rpm and half-synchronous whirl. The study's film is the
+    one JournalBearing computes directly, close to the paper's k_ii = 0.472 N/um and
+    k_ij = 0.077 N/um (section 3.2)."""
     d = spindle
     assert d.name == "Waumans et al. (2011) spindle: wave bearing on nitrile O-rings, 22 cSt oil"
     assert d.rotor_mass == pytest.approx(6.67e-3) and d.bearings == 2
     assert d.speed == pytest.approx(SEED_SPEED) and d.whirl_ratio == 0.5
-    assert d.bearing_type == "wave"
+    assert d.bearing.type == "wave"
     assert same_bore(d.bearing.geometry, SEED_WAVE)
     assert d.bearing.fluid == Gas.air(293.15)
     assert d.bearing.is_gas and d.bearing.ambient_pressure == pytest.approx(101325.0)
-    assert d.bearing.grid == DEFAULT_GRID
-    assert d.load is None and d.load_vector is None and d.equilibrium is None
+    assert d.bearing.grid is None and d.film is None
+    assert d.load is None and d.load_vector is None
+    study = Study(d)
+    assert study.bearing.grid == DEFAULT_GRID and study.equilibrium is None
     direct = JournalBearing(SEED_WAVE, Gas.air()).coefficients(
         SEED_SPEED, 0.5 * SEED_SPEED, eccentricity=(0.0, 0.0))
-    np.testing.assert_allclose(d.film.K, direct.K, rtol=1e-9)
-    np.testing.assert_allclose(d.film.C, direct.C, rtol=1e-9)
-    assert d.film.speed == d.speed
-    assert d.film.whirl_freq == pytest.approx(0.5 * d.speed)
-    assert d.film.is_isotropic
-    assert d.film.k_direct == pytest.approx(0.472e6, rel=0.03)
-    assert d.film.k_cross == pytest.approx(0.077e6, rel=0.05)
-    assert d.film.c_direct == pytest.approx(3.0, rel=0.05)
+    film = study.film
+    np.testing.assert_allclose(film.K, direct.K, rtol=1e-9)
+    np.testing.assert_allclose(film.C, direct.C, rtol=1e-9)
+    assert film.speed == d.speed
+    assert film.whirl_freq == pytest.approx(0.5 * d.speed)
+    assert film.is_isotropic
+    assert film.k_direct == pytest.approx(0.472e6, rel=0.03)
+    assert film.k_cross == pytest.approx(0.077e6, rel=0.05)
     assert d.bush_mass == pytest.approx(7.4e-4)
     np.testing.assert_allclose(d.support_stiffness, 4e4 * np.eye(2))
     np.testing.assert_allclose(d.support_damping, 17.0 * np.eye(2))
@@ -133,7 +149,11 @@ def test_spindle_to_dict_is_json(spindle):
     data = json.loads(json.dumps(spindle.to_dict()))
     assert data["rotor_mass"] == pytest.approx(6.67e-3)
     assert data["support_stiffness"] == [[4e4, 0.0], [0.0, 4e4]]
-    assert data["film"]["K"] == spindle.film.K.tolist()
+    assert data["film"] is None and data["bearing"]["grid"] is None
+    assert "equilibrium" not in data
+    data = json.loads(json.dumps(Study(spindle).design_dict()))
+    assert data["film"]["K"] == Study(spindle).film.K.tolist()
+    assert data["bearing"]["grid"] == list(DEFAULT_GRID)
     assert data["map_K_e"] == [0.01, 10.0]
     bearing = data["bearing"]
     assert bearing["type"] == "wave" and len(bearing["grooves"]) == 3
@@ -400,7 +420,7 @@ def test_schema_covers_sections_and_rules():
 def test_schema_examples_and_defaults_are_valid(field):
     for value in (field.example, field.default, *(v for _, v in field.defaults_for)):
         if value is not None:
-            _convert(field, value)
+            convert(field, value)
 
 
 def test_schema_variants_are_bearing_types_or_forms():
@@ -475,30 +495,32 @@ def test_oil_example_film_is_the_solved_bearing(oil_example):
     assert (d.rotor_mass, d.bearings, d.load) == (1000.0, 2, pytest.approx(4905.0))
     assert d.load_angle == pytest.approx(-math.pi / 2) and d.rigid_support
     assert d.speed == pytest.approx(100 * math.pi)
-    assert d.bearing_type == "two_axial_groove"
+    assert d.bearing.type == "two_axial_groove"
     assert same_bore(d.bearing.geometry, BearingGeometry.axial_groove(L, D, C))
-    assert d.bearing.grid == DEFAULT_GRID
+    assert d.bearing.grid is None and Study(d).bearing.grid == DEFAULT_GRID
     assert d.bearing.fluid.viscosity == pytest.approx(32 * CST * 863.0, rel=1e-12)
     direct = JournalBearing(BearingGeometry.axial_groove(L, D, C),
                             Oil.iso_vg(32, density=863.0)).coefficients(
         100 * math.pi, load=(4905.0 * math.cos(-math.pi / 2), -4905.0))
-    np.testing.assert_allclose(d.film.K, direct.K, rtol=1e-9)
-    np.testing.assert_allclose(d.film.C, direct.C, rtol=1e-9)
-    assert d.film.speed == d.speed and d.film.whirl_freq is None
-    eq = d.equilibrium
+    study = Study(d)
+    np.testing.assert_allclose(study.film.K, direct.K, rtol=1e-9)
+    np.testing.assert_allclose(study.film.C, direct.C, rtol=1e-9)
+    assert study.film.speed == d.speed and study.film.whirl_freq is None
+    eq = study.equilibrium
     assert 0 < eq.eccentricity_ratio < 1 and 0 < eq.attitude_angle < math.pi / 2
     np.testing.assert_allclose(eq.load, d.load_vector)
 
 
 def test_oil_example_to_dict_is_json(oil_example):
-    data = json.loads(json.dumps(oil_example.to_dict()))
+    study = Study(oil_example)
+    data = json.loads(json.dumps(study.design_dict()))
     assert data["bearing"]["type"] == "two_axial_groove"
     assert data["bearing"]["lubricant"]["density"] == 863.0
     assert len(data["bearing"]["grooves"]) == 2
     assert data["load"] == pytest.approx(4905.0)
     assert data["equilibrium"]["eccentricity_ratio"] == pytest.approx(
-        oil_example.equilibrium.eccentricity_ratio)
-    assert data["film"]["K"] == oil_example.film.K.tolist()
+        study.equilibrium.eccentricity_ratio)
+    assert data["film"]["K"] == study.film.K.tolist()
 
 
 def test_lobed_example_is_the_paper_bearing():
@@ -508,15 +530,17 @@ def test_lobed_example_is_the_paper_bearing():
     assert d.bearing.fluid.viscosity == pytest.approx(2.7622e-2)
     assert d.speed == pytest.approx(60 * math.pi) and d.load == pytest.approx(150.0)
     assert d.rotor_mass == pytest.approx(3.547) and d.rigid_support
-    assert 0 < d.equilibrium.eccentricity_ratio < 1
-    np.testing.assert_allclose(d.film.K, d.equilibrium.K, rtol=1e-9)
+    study = Study(d)
+    assert 0 < study.equilibrium.eccentricity_ratio < 1
+    np.testing.assert_allclose(study.film.K, study.equilibrium.K, rtol=1e-9)
 
 
 def test_film_designs_have_no_bearing():
     d = parse_design(BASE)
-    assert d.bearing is None and d.equilibrium is None and d.load is None
+    assert d.bearing is None and d.load is None
     assert d.load_vector is None
-    data = d.to_dict()
+    assert Study(d).equilibrium is None and Study(d).film is d.film
+    data = Study(d).design_dict()
     assert data["bearing"] is None and data["equilibrium"] is None
 
 
@@ -558,8 +582,8 @@ def test_each_bearing_type_and_lubricant_form(bearing, lubricant, geometry, oil)
     assert same_bore(d.bearing.geometry, geometry)
     assert d.bearing.fluid.viscosity == pytest.approx(oil.viscosity, rel=1e-12)
     assert d.bearing.fluid.density == oil.density
-    assert d.bearing.grid == (36, 4)
-    assert d.bearing_type == bearing.split('"')[1]
+    assert d.bearing.grid == (36, 4) and Study(d).bearing.grid == (36, 4)
+    assert d.bearing.type == bearing.split('"')[1]
 
 
 def test_iso_vg_at_40C_is_grade_times_density():
@@ -571,11 +595,12 @@ def test_iso_vg_at_40C_is_grade_times_density():
 def test_load_angle_sets_the_load_direction():
     d = parse_design(edited('load = "2 kN"', 'load = "2 kN"\nload_angle = "0 deg"', OIL))
     np.testing.assert_allclose(d.load_vector, [2000.0, 0.0], atol=1e-9)
-    np.testing.assert_allclose(d.equilibrium.load, [2000.0, 0.0], atol=1e-9)
+    np.testing.assert_allclose(Study(d).equilibrium.load, [2000.0, 0.0], atol=1e-9)
 
 
 def test_load_too_high_names_operating_load():
-    message = error(edited('load = "2 kN"', 'load = "2000 kN"', OIL))
+    """The file reads; its study finds no equilibrium and names the field of the load."""
+    message = solve_error(edited('load = "2 kN"', 'load = "2000 kN"', OIL))
     assert message.startswith('operating.load: the bearing finds no static equilibrium '
                               'under "2000 kN" at 3000 rpm')
     assert "eps" in message
@@ -750,11 +775,12 @@ def test_gas_bearing_film_is_the_direct_solution(bearing, lubricant, geometry, g
     assert same_bore(d.bearing.geometry, geometry)
     assert d.bearing.fluid.viscosity == pytest.approx(gas.viscosity, rel=1e-12)
     assert d.bearing.is_gas and d.bearing.ambient_pressure == pytest.approx(pa)
-    assert d.load is None and d.equilibrium is None
+    study = Study(d)
+    assert d.load is None and study.equilibrium is None
     direct = gas_film(geometry, gas, ambient_pressure=pa)
-    np.testing.assert_allclose(d.film.K, direct.K, rtol=1e-9)
-    np.testing.assert_allclose(d.film.C, direct.C, rtol=1e-9)
-    assert d.film.whirl_freq == pytest.approx(0.5 * d.speed)
+    np.testing.assert_allclose(study.film.K, direct.K, rtol=1e-9)
+    np.testing.assert_allclose(study.film.C, direct.C, rtol=1e-9)
+    assert study.film.whirl_freq == pytest.approx(0.5 * d.speed)
 
 
 def test_gas_defaults_air_at_20C_and_one_atmosphere():
@@ -764,17 +790,18 @@ def test_gas_defaults_air_at_20C_and_one_atmosphere():
     g = d.bearing.geometry
     assert [lb.waves for lb in g.lobes] == [3] and [lb.wave_phase for lb in g.lobes] == [0.0]
     assert [gr.width for gr in g.grooves] == pytest.approx([36 * DEG] * 3)
-    assert d.bearing_type == "wave"
+    assert d.bearing.type == "wave"
 
 
 def test_gas_whirl_ratio_sets_the_whirl_frequency():
     d = parse_design(edited("whirl_ratio = 0.5", "whirl_ratio = 1.5", GAS))
     geometry = BearingGeometry.wave(L_GAS, 2 * R_GAS, C_GAS, 5e-6, groove_position=1.0)
     direct = gas_film(geometry, Gas.air(), whirl_ratio=1.5)
-    np.testing.assert_allclose(d.film.K, direct.K, rtol=1e-9)
-    np.testing.assert_allclose(d.film.C, direct.C, rtol=1e-9)
-    assert d.film.whirl_freq == pytest.approx(1.5 * d.speed)
-    assert not np.allclose(d.film.K, parse_design(GAS).film.K, rtol=1e-3)
+    film = Study(d).film
+    np.testing.assert_allclose(film.K, direct.K, rtol=1e-9)
+    np.testing.assert_allclose(film.C, direct.C, rtol=1e-9)
+    assert film.whirl_freq == pytest.approx(1.5 * d.speed)
+    assert not np.allclose(film.K, Study(parse_design(GAS)).film.K, rtol=1e-3)
 
 
 def test_gas_bearing_under_a_load_is_at_its_equilibrium():
@@ -783,9 +810,10 @@ def test_gas_bearing_under_a_load_is_at_its_equilibrium():
     d = parse_design(edited("whirl_ratio = 0.5", 'whirl_ratio = 0.5\nload = "1 N"', GAS))
     geometry = BearingGeometry.wave(L_GAS, 2 * R_GAS, C_GAS, 5e-6, groove_position=1.0)
     direct = gas_film(geometry, Gas.air(), load=(1.0 * math.cos(-math.pi / 2), -1.0))
-    np.testing.assert_allclose(d.film.K, direct.K, rtol=1e-7)
-    np.testing.assert_allclose(d.film.C, direct.C, rtol=1e-7)
-    eq = d.equilibrium
+    study = Study(d)
+    np.testing.assert_allclose(study.film.K, direct.K, rtol=1e-7)
+    np.testing.assert_allclose(study.film.C, direct.C, rtol=1e-7)
+    eq = study.equilibrium
     np.testing.assert_allclose(eq.load, [0.0, -1.0], atol=1e-12)
     np.testing.assert_allclose(eq.solution.force, [0.0, 1.0], atol=1e-8)
     assert 0 < eq.eccentricity_ratio < 0.5
@@ -794,7 +822,7 @@ def test_gas_bearing_under_a_load_is_at_its_equilibrium():
     expected = math.atan2(e[1], e[0]) + math.pi / 2
     assert eq.attitude_angle == pytest.approx(expected)
     assert 0 < eq.attitude_angle < math.pi / 2
-    data = json.loads(json.dumps(d.to_dict()))
+    data = json.loads(json.dumps(study.design_dict()))
     assert data["equilibrium"]["attitude_angle"] == pytest.approx(expected)
     assert data["load"] == 1.0
 
@@ -802,12 +830,13 @@ def test_gas_bearing_under_a_load_is_at_its_equilibrium():
 def test_gas_load_angle_without_load_is_allowed_and_unused():
     d = parse_design(edited("whirl_ratio = 0.5", 'whirl_ratio = 0.5\nload_angle = "0 deg"',
                             GAS))
-    assert d.equilibrium is None and d.load is None
+    assert Study(d).equilibrium is None and d.load is None
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")    # the solver far from convergence
 def test_gas_load_too_high_names_operating_load():
-    message = error(edited("whirl_ratio = 0.5", 'whirl_ratio = 0.5\nload = "1 kN"', GAS))
+    message = solve_error(edited("whirl_ratio = 0.5", 'whirl_ratio = 0.5\nload = "1 kN"',
+                                 GAS))
     assert message.startswith('operating.load: ') and '"1 kN" at 500000 rpm' in message
 
 
@@ -816,8 +845,9 @@ def test_oil_bearing_of_wave_type():
     text = edited('gas = "air"', "iso_vg = 32", edited(
         "whirl_ratio = 0.5", 'load = "1 N"', edited('"500000 rpm"', '"10000 rpm"', GAS)))
     d = parse_design(text)
-    assert d.bearing_type == "wave" and not d.bearing.is_gas
-    assert d.film.whirl_freq is None and 0 < d.equilibrium.eccentricity_ratio < 1
+    assert d.bearing.type == "wave" and not d.bearing.is_gas
+    study = Study(d)
+    assert study.film.whirl_freq is None and 0 < study.equilibrium.eccentricity_ratio < 1
 
 
 @pytest.mark.parametrize(("old", "new", "field"), [

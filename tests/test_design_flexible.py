@@ -12,6 +12,7 @@ from stabkit.design import NonlinearCheckSettings, load_design, parse_design
 from stabkit.errors import InputError
 from stabkit.examples import viana2022
 from stabkit.fe import Shaft
+from stabkit.study import Study
 from stabkit.transient import TRANSIENT_GRID, TransientModel
 
 EXAMPLES = files("stabkit.examples")
@@ -117,7 +118,7 @@ def test_example_point_mass_view(example):
     assert total == pytest.approx(rotor.mass * 9.80665 + 200.0, rel=1e-3)
     assert example.load == pytest.approx(total / 2, rel=1e-12)
     assert example.load_angle == -0.5 * math.pi
-    assert example.equilibrium.load == pytest.approx((0.0, -example.load), abs=1e-9)
+    assert Study(example).equilibrium.load == pytest.approx((0.0, -example.load), abs=1e-9)
 
 
 def test_example_bearing_and_nonlinear_check(example):
@@ -132,16 +133,18 @@ def test_example_bearing_and_nonlinear_check(example):
         == pytest.approx((0.020, 0.031, 90e-6), rel=1e-12)
     assert example.speed == pytest.approx(2 * math.pi * 35)
     assert example.nonlinear == NonlinearCheckSettings(
-        (2 * math.pi * 35, 2 * math.pi * 60), 1.5, 10, 2, TRANSIENT_GRID)
+        (2 * math.pi * 35, 2 * math.pi * 60), 1.5, 10, 2, None)     # the transient's grid
 
 
 def test_example_transient_model(example):
-    model = example.transient_model(2 * math.pi * 35)
+    study = Study(example)
+    model = study.transient_model(2 * math.pi * 35)
     assert isinstance(model, TransientModel)
     assert model.bearing_nodes == (2, 16) == example.bearing_nodes
-    assert all(b is example.bearing for b in model.bearings.values())
+    assert all(b is study.bearing for b in model.bearings.values())
     assert model.grid == TRANSIENT_GRID and model.unbalance == example.unbalance
-    assert example.transient_model(100.0, grid=(24, 4)).grid == (24, 4)
+    assert study.transient_model(100.0, grid=(24, 4)).grid == (24, 4)
+    assert study.design_dict()["nonlinear_check"]["grid"] == list(TRANSIENT_GRID)
 
 
 def test_example_to_dict(example):
@@ -173,7 +176,7 @@ def test_uniform_shaft_and_disk_defaults():
 
 def test_transient_model_needs_a_shaft():
     with pytest.raises(InputError, match=r"^\[shaft\]: "):
-        parse_design(POINT_MASS).transient_model(100.0)
+        Study(parse_design(POINT_MASS)).transient_model(100.0)
 
 
 NODES_FORM = 'nodes = ["0 mm", "350 mm", "300 mm", "700 mm"]'

@@ -10,9 +10,11 @@ import numpy as np
 import pytest
 
 from stabkit import InputError
-from stabkit.cli import bundled_example, main
+from stabkit.cli import main
 from stabkit.design import load_design, parse_design
+from stabkit.examples import bundled_example
 from stabkit.flexible import flexible_stability
+from stabkit.study import Study
 
 
 def fast_rotor(folder=None, nonlinear=True):
@@ -31,9 +33,15 @@ def fast_rotor(folder=None, nonlinear=True):
     return path
 
 
+def stability_of(design, **options):
+    """:func:`flexible_stability` of a design's flexible rotor at its speed."""
+    return flexible_stability(Study(design).flexible_system, design.speed,
+                              design.speed_range, **options)
+
+
 @pytest.fixture(scope="module")
 def stability():
-    return flexible_stability(fast_rotor(nonlinear=False), campbell_points=6)
+    return stability_of(fast_rotor(nonlinear=False), campbell_points=6)
 
 
 def test_onset_found_on_the_control_model_is_neutral_in_the_fe_modes(stability):
@@ -77,7 +85,7 @@ def test_critical_speed_is_the_first_bending_mode(stability):
 
 def test_point_mass_design_has_no_flexible_rotor():
     with pytest.raises(InputError, match=r"^\[shaft\]"):
-        flexible_stability(load_design(bundled_example("spindle")))
+        Study(load_design(bundled_example("spindle"))).flexible_system
 
 
 def test_report_of_the_flexible_rotor(tmp_path):
@@ -129,11 +137,10 @@ def test_flexible_rotor_on_squeeze_film_supports(tmp_path):
     path = tmp_path / "bush.toml"
     path.write_text(text)
     design = load_design(path)
-    model = design.transient_model(design.speed, grid=(48, 6))
+    study = Study(design)
+    model = study.transient_model(design.speed, grid=(48, 6))
     assert set(model.bushes) == {2, 16} and model.bushes[2][0] == pytest.approx(0.1)
-    from stabkit.flexible import FlexibleSpeedSystem
-
-    s = FlexibleSpeedSystem(design).at(design.speed)
+    s = study.flexible_system.at(design.speed)
     a = np.sort_complex(np.linalg.eigvals(np.asarray(s.model().A)))
     b = np.sort_complex(s.modes().eigenvalues)
     np.testing.assert_allclose(a, b, rtol=1e-7, atol=1e-6 * np.abs(b).max())
@@ -143,7 +150,7 @@ def test_flexible_rotor_on_squeeze_film_supports(tmp_path):
     data = json.loads((out / "report.json").read_text())
     failed = [r["rule"] for r in data["check"]["rules"] if r["status"] == "fail"]
     assert failed == ["support_damping_ratio"]
-    rigid = flexible_stability(fast_rotor(nonlinear=False), campbell_points=3)
+    rigid = stability_of(fast_rotor(nonlinear=False), campbell_points=3)
     zeta = data["threshold"]["design_modes"]["modes"][0]["damping_ratio"]
     assert zeta > 2 * rigid.least_stable.mode.damping_ratio     # the support damps it
     assert data["nonlinear_check"]["points"][0]["agrees"]

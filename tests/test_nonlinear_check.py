@@ -10,7 +10,8 @@ from test_transient import rel_diff, short_model, whirl
 
 from stabkit import InputError
 from stabkit.design import load_design
-from stabkit.nonlinear_check import NonlinearCheck, check_speed, nonlinear_check
+from stabkit.nonlinear_check import NonlinearCheck, check_speed
+from stabkit.study import Study
 
 RUN = {"revolutions": 2, "steps_per_revolution": 60}
 C = 90e-6
@@ -83,9 +84,11 @@ def test_bad_arguments(kwargs, match):
 
 
 def test_a_design_without_a_nonlinear_check_needs_speeds_and_duration():
-    design = load_design(files("stabkit.examples") / "spindle.toml")
+    study = Study(load_design(files("stabkit.examples") / "spindle.toml"))
     with pytest.raises(InputError, match=r"no \[nonlinear_check\]"):
-        nonlinear_check(design)
+        study.nonlinear_check()
+    with pytest.raises(InputError, match=r"^\[shaft\]: .* to integrate in time"):
+        study.nonlinear_check([100.0], 0.1)
 
 
 def test_an_unstable_linear_model_does_not_hold():

@@ -9,9 +9,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stabkit.cli import bundled_example, main, speed_system_from_design, system_from_design
+from stabkit.cli import main
 from stabkit.design import load_design
+from stabkit.examples import bundled_example
+from stabkit.models import RotorBearingSystem
 from stabkit.stability import modal_analysis
+from stabkit.study import Study
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 SECTIONS = ["verdict", "design", "film", "threshold", "map", "rules", "recommendation",
@@ -48,10 +51,12 @@ def test_json_against_the_designs_own_analysis(report):
     design_path, out = report
     data = json.loads((out / "report.json").read_text())
     design = load_design(design_path)
-    system = system_from_design(design)
+    study = Study(design)
+    system = RotorBearingSystem(design.mass_per_bearing, study.film, design.bush_mass,
+                                design.support_stiffness, design.support_damping)
     zeta = modal_analysis(system.model()).least_stable.damping_ratio
     assert data["check"]["zeta_design"] == pytest.approx(zeta, rel=1e-10)
-    speed = speed_system_from_design(design)
+    speed = study.speed_system
     w = design.speed
     frequency = modal_analysis(speed.at(w).model()).least_stable
     th = data["threshold"]
@@ -108,7 +113,7 @@ def test_failure_while_writing_leaves_no_partial_report(tmp_path, monkeypatch):
     from stabkit import report as rp
 
     design = load_design(bundled_example("spindle_film_given"))
-    rep = rp.build_report(design)
+    rep = rp.build_report(Study(design).run())
     monkeypatch.setattr(rp.Report, "to_json", lambda self: 1 / 0)
     with pytest.raises(ZeroDivisionError):
         rp.write_report(rep, tmp_path)

@@ -151,12 +151,13 @@ def test_oil_threshold_equals_critical_mass_at_onset():
     """Second method for an oil film: at the onset speed found by the search, the rigid-rotor
     threshold of the eight coefficients there (handbook eqs. 56-58, generalised) gives a
     critical mass equal to the rotor mass, and its whirl frequency equals the onset's."""
-    from stabkit.cli import bundled_example, speed_system_from_design
     from stabkit.design import load_design
+    from stabkit.examples import bundled_example
     from stabkit.stability import rigid_rotor_threshold
+    from stabkit.study import Study
 
     design = load_design(bundled_example("oil_two_axial_groove"))
-    system = speed_system_from_design(design)
+    system = Study(design).speed_system
     assert system.bush_mass is None                      # rigidly mounted oil bearings
     onset = system.threshold((0.1 * design.speed, 3 * design.speed))
     film = system.film(onset.speed)[0]
