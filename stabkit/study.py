@@ -433,8 +433,8 @@ class Study:
                              f"sections.")
         return self._check.map
 
-    def threshold(self, speed_range: tuple[float, float] | None = None
-                  ) -> ThresholdSummary | FlexibleStability:
+    def threshold(self, speed_range: tuple[float, float] | None = None, *, points: int = 8,
+                  campbell_points: int = 25) -> ThresholdSummary | FlexibleStability:
         """Onset speed of instability, whirl frequency, critical mode and margin.
 
         Parameters
@@ -442,6 +442,10 @@ class Study:
         speed_range : (float, float), optional
             Speeds to search [rad/s]; ``operating.speed_range``, or 0.05 to 3 times the
             design speed.
+        points : int
+            Starting grid of the threshold search.
+        campbell_points : int
+            Speeds of the Campbell diagram (with the design speed and the onset added).
 
         Returns
         -------
@@ -452,8 +456,10 @@ class Study:
         d = self.design
         speed_range = speed_range or d.speed_range
         if self.flexible:
-            return flexible_stability(self.flexible_system, d.speed, speed_range)
-        return threshold_summary(self.speed_system, d.speed, speed_range)
+            return flexible_stability(self.flexible_system, d.speed, speed_range, points,
+                                      campbell_points)
+        return threshold_summary(self.speed_system, d.speed, speed_range, points,
+                                 campbell_points)
 
     def films_over_speed(self, threshold: ThresholdSummary | FlexibleStability
                          ) -> FilmsOverSpeed:
