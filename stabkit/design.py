@@ -137,7 +137,8 @@ class NonlinearCheckSettings:
 
 @dataclass(frozen=True, eq=False)
 class Design:
-    """A validated design, in SI units.
+    """A validated design, in SI units: what :func:`parse_design` reads, or what one builds
+    in Python from the same value objects; a :class:`stabkit.study.Study` computes from it.
 
     Parameters
     ----------
@@ -185,7 +186,7 @@ class Design:
         the mean bearing load of a flexible rotor.
     load_text : str or None
         The load as messages show it: as written in the file (quoted), or in words for a
-        flexible rotor.
+        flexible rotor; None shows it in newtons.
     speed_range : (float, float) or None
         Speeds in which to look for the threshold [rad/s] (``operating.speed_range``).
     operating_range : (float, float) or None

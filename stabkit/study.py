@@ -248,7 +248,7 @@ class Study:
         whirl_freq = None if d.whirl_ratio is None else d.whirl_ratio * speed
         where = f"at {format_quantity(speed, 'rpm')}"
         if load is not None:
-            where = f"under {d.load_text} {where}"
+            where = f"under {d.load_text or format_quantity(load, 'N')} {where}"
         eq = None
         try:
             if load is not None:
@@ -521,9 +521,8 @@ class Study:
             systems = [replace(at(w), film_model=None)
                        for w in progress(speeds, "films at the operating speeds")]
         else:
-            systems = self.system()
-        first = systems[0] if robust else systems
-        k, c = first.film.k_direct, first.film.c_direct
+            systems = [self.system()]
+        k, c = systems[0].film.k_direct, systems[0].film.c_direct
         K, C = rule_box(d.rule_limits) if within_rules else (d.map_K_e, d.map_C_e)
         return design_support_si(systems, (K[0] * k, K[1] * k), (C[0] * c, C[1] * c))
 

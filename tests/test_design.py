@@ -90,9 +90,12 @@ def spindle():
 
 def test_spindle_example_solves_the_seed_wave_bearing(spindle):
     """The bundled spindle: the wave bearing of Waumans et al. (2011), table 2, in air at
-    20 degC, centred, at 500 000 rpm and half-synchronous whirl. The study's film is the
-    one JournalBearing computes directly, close to the paper's k_ii = 0.472 N/um and
-    k_ij = 0.077 N/um (section 3.2)."""
+    20 degC, centred, at 500 000 rpm and half-synchronous whirl. The study's film is
+    compared with the reference JournalBearing computes directly on the same bore, air and
+    grid, no design file in between (to 1e-9: the same computation), and is close to the
+    paper's k_ii = 0.472 N/um and k_ij = 0.077 N/um (section 3.2). Its damping is not
+    compared with the example file's rounded 3 N s/m of [film]: that number is an input
+    of the other example, not a reference."""
     d = spindle
     assert d.name == "Waumans et al. (2011) spindle: wave bearing on nitrile O-rings, 22 cSt oil"
     assert d.rotor_mass == pytest.approx(6.67e-3) and d.bearings == 2
@@ -950,3 +953,21 @@ def test_oil_bearing_still_needs_a_load():
         'force, e.g. load = "5 kN".')
     # a gas [lubricant] makes whirl_ratio required, an oil does not
     assert parse_design(OIL).whirl_ratio is None
+
+
+# What reading a design may use.
+
+def test_reading_a_design_imports_no_solver():
+    """stabkit.design and stabkit.schema import only value objects: no Reynolds solver
+    (stabkit.bearing, stabkit.film.incompressible), no transient, no model or analysis."""
+    import ast
+
+    allowed = {"errors", "units", "fluids", "support", "schema", "film.geometry",
+               "film.coefficients", "fe"}
+    for name in ("design", "schema"):
+        tree = ast.parse((ROOT / "stabkit" / f"{name}.py").read_text(encoding="utf-8"))
+        used = {node.module for node in ast.walk(tree)
+                if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module}
+        assert used <= allowed, (name, used - allowed)
+        assert not any(isinstance(node, ast.ImportFrom) and node.level == 1
+                       and node.module is None for node in ast.walk(tree)), name

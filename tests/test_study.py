@@ -64,6 +64,11 @@ def test_result_pickles(oil_result):
     assert json.dumps(back.to_dict(), allow_nan=False) == json.dumps(
         oil_result.to_dict(), allow_nan=False)
     assert back.threshold.threshold.speed == oil_result.threshold.threshold.speed
+    supported = Study(load_design(bundled_example("spindle_film_given"))).run()
+    assert supported.map is not None and supported.optimize is not None
+    back = pickle.loads(pickle.dumps(supported))
+    assert json.dumps(back.to_dict(), allow_nan=False) == json.dumps(
+        supported.to_dict(), allow_nan=False)
 
 
 def test_result_is_strict_json(oil_result):
@@ -192,3 +197,27 @@ def test_the_load_of_a_flexible_rotor_is_named_as_shaft():
         study.point
     assert str(info.value).startswith("shaft: the bearing finds no static equilibrium under "
                                       "the rotor's mean bearing load "), str(info.value)
+
+
+def test_a_study_of_a_design_built_in_python():
+    """A Design of value objects made in Python studies as the same design read from a
+    file: the oil rotor's bearing as a BearingSpec, solved by the study."""
+    from stabkit.design import BearingSpec, Design
+    from stabkit.film.geometry import BearingGeometry
+    from stabkit.fluids import Oil
+
+    read = Study(parse_design(OIL.replace('"2000 kN"', '"2 kN"')))
+    spec = BearingSpec("two_axial_groove",
+                       BearingGeometry.axial_groove(0.05, 0.1, read.design.bearing.geometry
+                                                    .clearance),
+                       Oil.iso_vg(32), grid=(36, 4))
+    design = Design(name="test oil rotor", description="", rotor_mass=400.0, bearings=1,
+                    speed=3000 * math.pi / 30, whirl_ratio=None, film=None, bush_mass=None,
+                    support_stiffness=None, support_damping=None, map_K_e=(0.01, 10.0),
+                    map_C_e=(0.1, 100.0), map_points=200, rules={}, source="python",
+                    bearing=spec, load=2000.0, load_text='"2 kN"')
+    made = Study(design)
+    assert made.equilibrium.eccentricity_ratio == pytest.approx(
+        read.equilibrium.eccentricity_ratio, rel=1e-12)
+    assert made.run(["check"]).check.zeta_design == pytest.approx(
+        read.run(["check"]).check.zeta_design, rel=1e-12)
