@@ -63,8 +63,8 @@ from .threshold import ThresholdSummary, threshold_summary
 from .transient import TRANSIENT_GRID, TransientModel
 from .units import format_quantity
 
-__all__ = ["ANALYSES", "DesignPoint", "FilmsOverSpeed", "StudyModes", "Study", "StudyResult",
-           "jsonable", "run"]
+__all__ = ["ANALYSES", "FLEXIBLE_MODES", "DesignPoint", "FilmsOverSpeed", "StudyModes", "Study",
+           "StudyResult", "jsonable", "run"]
 
 ANALYSES = ("modes", "check", "threshold", "map", "optimize", "nonlinear_check")
 """The analyses a study runs, in the order :meth:`Study.run` runs them."""
@@ -465,7 +465,7 @@ class Study:
                          ) -> FilmsOverSpeed:
         """The film coefficients at the speeds a threshold analysis solved (at the first
         bearing for a flexible rotor)."""
-        if isinstance(threshold, FlexibleStability):
+        if self.flexible:
             node = self.design.bearing_nodes[0]
             speeds = threshold.campbell.speeds
             return FilmsOverSpeed(tuple(float(w) for w in speeds),
