@@ -8,8 +8,8 @@ of 5 runs of: the modes at one speed (152 states), a Campbell diagram over 50 sp
 pinned rotor, the interconnected python-control model (full and reduced to 8 pinned modes
 per plane) and its eigenvalues (python-control's ``poles``, timed on one BLAS thread and on
 the default threads: on a busy 2-core machine multithreaded LAPACK is far slower for these
-few-hundred-state problems; ``FERotor.modes`` runs on one thread itself). Then the bundled
-flexible rotor over speed (``stabkit.flexible.flexible_stability``, medians of 3): films at
+few-hundred-state problems; ``fe_rotor_modes`` runs on one thread itself). Then the bundled
+flexible rotor over speed (``Study.threshold``, medians of 3): films at
 each speed's static equilibrium, threshold search and Campbell diagram.
 """
 
@@ -22,11 +22,11 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from stabkit import FilmCoefficients
-from stabkit.cli import bundled_example
 from stabkit.design import load_design
+from stabkit.examples import bundled_example
 from stabkit.fe import Disk, FERotor
 from stabkit.fe_modes import fe_campbell, fe_rotor_modes
-from stabkit.flexible import flexible_stability
+from stabkit.study import Study
 from stabkit.models import fe_rotor_bearing_model
 from stabkit.progress import show_progress
 
@@ -67,7 +67,7 @@ def main() -> None:
               f"{tm * 1e3:6.1f} ms); least damped {least.imag / 2 / np.pi:.2f} Hz, "
               f"zeta {-least.real / abs(least):.4f}")
     design = load_design(bundled_example("viana2022"))
-    t, flex = timed(lambda: flexible_stability(design), runs=3)
+    t, flex = timed(lambda: Study(design).threshold(), runs=3)
     print(f"flexible rotor over speed (stabkit/examples/viana2022.toml, films on their own "
           f"192 x 12 grid at {len(flex.system.models)} speeds, threshold and 27-speed "
           f"Campbell): {t:6.2f} s; onset {flex.threshold.speed * 30 / np.pi:,.0f} rpm, "

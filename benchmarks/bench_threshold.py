@@ -21,8 +21,9 @@ import time
 
 import numpy as np
 
-from stabkit.cli import bundled_example, speed_system_from_design
 from stabkit.design import load_design
+from stabkit.examples import bundled_example
+from stabkit.study import Study
 
 RPM = np.pi / 30
 RANGE = (20000 * RPM, 1500000 * RPM)
@@ -30,7 +31,7 @@ RANGE = (20000 * RPM, 1500000 * RPM)
 
 def fresh():
     """The bundled spindle with a new bearing (its Reynolds problems) and film cache."""
-    return speed_system_from_design(load_design(bundled_example("spindle")))
+    return Study(load_design(bundled_example("spindle"))).speed_system
 
 
 def timed(fn) -> tuple[float, object]:

@@ -45,11 +45,11 @@ from .film.incompressible import (
     minimum_film_thickness,
 )
 from .models.fe_rotor import per_node
-from .support import support_stiffness_matrix
+from .limits import support_stiffness_matrix
 from .threads import one_blas_thread
 
 __all__ = ["CONTACT_LIMIT", "TRANSIENT_GRID", "FilmSupport", "LinearSupport", "RotorOnFilms",
-           "StaticEquilibrium", "support_forces", "support_jacobians"]
+           "StaticEquilibrium", "pinned_reactions", "support_forces", "support_jacobians"]
 
 #: Film grid of the transient runs (cells around the circumference, over half the length):
 #: divisible by 2, 3 and 4 so that lobes meet on cell faces. For the seed's four lobed
@@ -453,6 +453,35 @@ class RotorOnFilms:
         return out
 
 
+def pinned_reactions(rotor: FERotor, static_force: np.ndarray, nodes) -> dict[int, np.ndarray]:
+    """Reactions of the rotor pinned at its bearing nodes under its static loads.
+
+    For two bearings the rotor is statically determinate, so these are the loads the films
+    carry at the static equilibrium, whatever the films' stiffness.
+
+    Parameters
+    ----------
+    rotor : FERotor
+        The rotor.
+    static_force : ndarray (n_dof,)
+        Static loads [N, N m].
+    nodes : sequence of int
+        Bearing nodes (from 0).
+
+    Returns
+    -------
+    dict int -> ndarray (2,)
+        The force (x, y) of each pin on the rotor [N]; a film carrying it has the opposite
+        force of the rotor on it, its load.
+    """
+    nodes = tuple(nodes)
+    if not np.any(static_force):
+        return {j: np.zeros(2) for j in nodes}
+    q_pin = rotor.static_deflection(static_force, pinned=nodes).ravel()
+    reaction = rotor.assemble().K @ q_pin - static_force
+    return {j: reaction[4 * j:4 * j + 2] for j in nodes}
+
+
 def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
     """Per-bearing equilibria under the pinned-rotor reactions, then Newton on the rotor
     (and the bushes on their supports)."""
@@ -460,14 +489,9 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
     K = model.matrices[2]
     n = rotor.n_dof
     nodes = model.bearing_nodes
-    dofs = np.array([4 * j + k for j in nodes for k in (0, 1)])
-    reactions = np.zeros(dofs.size)
-    if np.any(f_rotor):
-        q_pin = rotor.static_deflection(f_rotor, pinned=nodes).ravel()
-        reactions = (K[:n, :n] @ q_pin - f_rotor)[dofs]
+    reactions = pinned_reactions(rotor, f_rotor, nodes)
     supports = model.supports(linear=False)
-    u = np.concatenate([_start_position(model, j, reactions[2 * k:2 * k + 2])
-                        for k, j in enumerate(nodes)])
+    u = np.concatenate([_start_position(model, j, reactions[j]) for j in nodes])
     B = model.connectivity
     f = np.pad(f_rotor, (0, model.n_coordinates - n))
     fb = _static_forces(supports, u)

@@ -21,12 +21,13 @@ import numpy as np
 
 from .campbell import CampbellDiagram
 from .errors import InputError, finite
-from .fe import FERotor, LinearBearing, state_matrix
+from .fe import COORDINATES, FERotor, LinearBearing, state_matrix
 from .fe_films import RotorOnFilms
 from .stability import Mode, damping_ratio
 from .threads import one_blas_thread
 
 __all__ = ["FECampbell", "FEMode", "FEModes", "fe_campbell", "fe_rotor_modes", "modes_on_films",
+           "state_space_modes",
            "structure_modes"]
 
 _RPM = 30 / np.pi
@@ -419,3 +420,49 @@ def modes_on_films(system: RotorOnFilms) -> FEModes:
     """
     return structure_modes(system.rotor, system.speed, *system.linear_matrices,
                            bearing_nodes=system.bearing_nodes)
+
+
+def state_space_modes(rotor: FERotor, speed: float, model, bearing_nodes: tuple[int, ...] = ()
+                      ) -> FEModes:
+    """Modes of a python-control model of the FE rotor whose states include the rotor's
+    displacements (``rotor_n<j>_x`` ... ``rotor_n<j>_theta_y``, the full model of
+    :func:`stabkit.models.fe_rotor_bearing_model`), with the shapes of those.
+
+    For films whose coefficients depend on frequency (a fitted gas-film impedance, whose
+    states join the model) there are no constant M, C, K: the eigenvalues of the state
+    matrix hold at every frequency, and each mode's shape is the rotor part of its
+    eigenvector. The film's own states add real (relaxation) eigenvalues, kept as modes
+    that do not whirl.
+
+    Parameters
+    ----------
+    rotor : FERotor
+        The rotor of the model.
+    speed : float
+        Shaft speed [rad/s] (recorded).
+    model : control.StateSpace
+        The model, with the rotor's displacement states by name.
+    bearing_nodes : tuple of int
+        The bearing nodes, recorded in the result.
+
+    Returns
+    -------
+    FEModes
+        Modes with Im(s) >= 0 in order of natural frequency |s|.
+    """
+    labels = list(model.state_labels)
+    try:
+        rows = [labels.index(f"rotor_n{j}_{c}") for j in range(rotor.n_nodes)
+                for c in COORDINATES]
+    except ValueError:
+        raise InputError("the model has no rotor displacement states by name (a modal "
+                         "reduction hides them): build it with modal=None.") from None
+    with one_blas_thread():
+        w, V = np.linalg.eig(np.asarray(model.A, dtype=float))
+    scale = max(np.abs(w).max(), 1.0)
+    keep = np.flatnonzero(w.imag >= -1e-12 * scale)
+    keep = keep[np.lexsort((np.abs(w[keep].imag), np.abs(w[keep])))]
+    names = [f"n{j}_{c}" for j in range(rotor.n_nodes) for c in "xy"]
+    modes = [_fe_mode(complex(w[k]), V[rows, k].reshape(-1, 4), 1e-12 * scale, names)
+             for k in keep]
+    return FEModes(rotor, speed, modes, w, tuple(bearing_nodes), (), ())

@@ -1,5 +1,6 @@
-"""Stability of a flexible rotor on its oil films over speed: modes, Campbell diagram and
-threshold speed of the FE rotor on the eight coefficients of each bearing.
+"""Stability of a flexible rotor on its films over speed: modes, Campbell diagram and
+threshold speed of the FE rotor on the eight coefficients of each oil film, or on the fitted
+impedance of each gas film (:class:`RotorOnGasFilms`).
 
 At each speed the films are linearised at the static equilibrium of the FE rotor in them
 (:meth:`stabkit.fe_films.RotorOnFilms.equilibrium`: the two bearings carry the reactions of
@@ -26,30 +27,30 @@ References
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .bearing import JournalBearing
 from .campbell import CampbellDiagram
 from .errors import InputError
 from .errors import positive as _positive
-from .fe import FERotor
-from .fe_films import RotorOnFilms
-from .fe_modes import FECampbell, FEMode, FEModes, modes_on_films
+from .fe import FERotor, Unbalance
+from .fe_films import RotorOnFilms, pinned_reactions
+from .fe_modes import FECampbell, FEMode, FEModes, modes_on_films, state_space_modes
 from .film.coefficients import FilmCoefficients
+from .film.impedance import RationalImpedance
 from .models.fe_rotor import fe_rotor_bearing_model
 from .progress import progress
 from .stability import ThresholdSpeed, threshold_speed
 from .threads import one_blas_thread
 from .threshold import OnsetMargin
-
-if TYPE_CHECKING:
-    from .design import Design
+from .transient import TransientModel
 
 __all__ = ["FlexibleRotorSystem", "FlexibleSpeedSystem", "FlexibleStability",
-           "flexible_stability"]
+           "RotorOnGasFilms", "flexible_stability"]
 
 _RPM = 30 / np.pi
 _CRITICALLY_DAMPED = 0.2
@@ -96,39 +97,148 @@ class FlexibleRotorSystem:
         return modes_on_films(self.on_films)
 
 
+@dataclass(frozen=True, eq=False)
+class RotorOnGasFilms:
+    """An FE rotor on gas films (in their bushes, if they float) at one speed.
+
+    A gas film's stiffness and damping depend on the whirl frequency, so its linear model
+    is the fitted rational impedance of each bearing
+    (:meth:`~stabkit.bearing.JournalBearing.impedance_model`, at the journal's equilibrium
+    under the pinned-rotor reaction), whose states join the FE model: the eigenvalues hold
+    at every frequency, with no iteration on a whirl frequency.
+
+    Attributes
+    ----------
+    rotor : FERotor
+        The rotor.
+    speed : float
+        Shaft speed [rad/s].
+    impedances : dict int -> RationalImpedance
+        The fitted film of each bearing node.
+    whirl_ratio : float
+        Whirl frequency / speed at which :attr:`films` reports the coefficients [-].
+    bushes : dict
+        ``bush_mass``, ``support_stiffness`` and ``support_damping`` of
+        :func:`~stabkit.models.fe_rotor_bearing_model` (empty for rigid housings).
+    """
+
+    rotor: FERotor
+    speed: float
+    impedances: dict[int, RationalImpedance]
+    whirl_ratio: float
+    bushes: dict = field(default_factory=dict)
+
+    @property
+    def films(self) -> dict[int, FilmCoefficients]:
+        """The film of each bearing node at the whirl frequency ``whirl_ratio * speed``."""
+        nu = self.whirl_ratio * self.speed
+        out = {}
+        for j, model in self.impedances.items():
+            Z = model(np.array([nu]))[0]
+            out[j] = FilmCoefficients(Z.real, Z.imag / nu, speed=self.speed, whirl_freq=nu)
+        return out
+
+    def model(self):
+        """The python-control model of the rotor on its film-impedance (bush and support)
+        blocks (:func:`~stabkit.models.fe_rotor_bearing_model`)."""
+        return fe_rotor_bearing_model(self.rotor, self.speed, self.impedances, **self.bushes)
+
+    def modes(self) -> FEModes:
+        """The modes of the model (:func:`~stabkit.fe_modes.state_space_modes`)."""
+        return state_space_modes(self.rotor, self.speed, self.model(),
+                                 tuple(sorted(self.impedances)))
+
+
 @dataclass(eq=False)
 class FlexibleSpeedSystem:
-    """The flexible rotor of a design at any speed, its films solved once per speed.
+    """An FE rotor on its oil bearings at any speed, its films solved once per speed.
 
     Parameters
     ----------
-    design : Design
-        A design with ``[shaft]``.
+    rotor : FERotor
+        The rotor.
+    bearings : mapping int -> JournalBearing
+        The oil bearing at each bearing node (from 0).
+    static_force : numpy.ndarray
+        Static force vector of the rotor (n_dof,) [N, N m], whose reactions the bearings
+        carry.
+    unbalance : tuple of Unbalance
+        Unbalances turning with the shaft (of the transient models, :meth:`transient_model`).
+    film_grid : (int, int)
+        Film grid of the linearised films at each speed (cells around the circumference,
+        over half the length), usually the bearings' own.
+    bush_mass : float, optional
+        Mass of a floating bush round each bearing [kg]; None for rigid housings.
+    support_stiffness, support_damping : array_like (2, 2), optional
+        Support between each bush and the housing [N/m], [N s/m], given with ``bush_mass``.
+    whirl_ratio : float
+        Whirl frequency / speed at which a gas film's coefficients are reported [-] (its
+        model holds at every frequency).
     models : dict
-        Speed [rad/s] -> RotorOnFilms on the bearing's own grid (the cache; its static
-        equilibrium is solved when first asked for).
+        Speed [rad/s] -> RotorOnFilms on ``film_grid`` (the cache; its static
+        equilibrium is solved when first asked for), or RotorOnGasFilms for gas films.
     """
 
-    design: Design
+    rotor: FERotor
+    bearings: Mapping[int, JournalBearing]
+    static_force: np.ndarray
+    unbalance: tuple[Unbalance, ...]
+    film_grid: tuple[int, int]
+    bush_mass: float | None = None
+    support_stiffness: np.ndarray | None = None
+    support_damping: np.ndarray | None = None
+    whirl_ratio: float = 0.5
     models: dict = field(default_factory=dict)
 
-    def __post_init__(self) -> None:
-        if getattr(self.design, "fe_rotor", None) is None:
-            raise InputError("[shaft]: the design has no flexible rotor; describe it in "
-                             "[shaft] instead of [rotor].")
+    @property
+    def bushes(self) -> dict:
+        """The bush and support arguments of the rotor on its films (none for rigid
+        housings)."""
+        if self.bush_mass is None:
+            return {}
+        return {"bush_mass": self.bush_mass, "support_stiffness": self.support_stiffness,
+                "support_damping": self.support_damping}
 
-    def at(self, speed: float) -> FlexibleRotorSystem:
+    def transient_model(self, speed: float, grid: tuple[int, int] | None
+                        ) -> TransientModel:
+        """The rotor on the nonlinear films of its bearings at ``speed`` [rad/s], the films
+        on ``grid`` (None: the bearings' own), in their bushes if they float."""
+        return TransientModel(self.rotor, speed, dict(self.bearings), self.static_force,
+                              self.unbalance, grid, **self.bushes)
+
+    def at(self, speed: float) -> FlexibleRotorSystem | RotorOnGasFilms:
         """The rotor on its films at ``speed`` [rad/s]."""
         w = _positive("speed", speed, "rad/s")
         if w not in self.models:
-            d = self.design
-            bush = {} if d.rigid_support else {
-                "bush_mass": d.bush_mass, "support_stiffness": d.support_stiffness,
-                "support_damping": d.support_damping}
-            bearings = {j: d.bearing for j in d.bearing_nodes}
-            self.models[w] = RotorOnFilms(d.fe_rotor, w, bearings, d.static_force,
-                                          d.bearing.grid, **bush)
+            self.models[w] = (self._on_gas_films(w) if self.is_gas else
+                              RotorOnFilms(self.rotor, w, dict(self.bearings),
+                                           self.static_force, self.film_grid, **self.bushes))
+        if self.is_gas:
+            return self.models[w]
         return FlexibleRotorSystem(self.models[w])
+
+    @property
+    def is_gas(self) -> bool:
+        """True when the bearings are gas films."""
+        return any(b.is_gas for b in self.bearings.values())
+
+    @property
+    def film_model(self) -> str:
+        """How the films enter the linear model, in words."""
+        return ("the fitted impedance of each gas film" if self.is_gas
+                else "the eight coefficients of each bearing")
+
+    def _on_gas_films(self, speed: float) -> RotorOnGasFilms:
+        """The rotor on the fitted impedances of its gas films at ``speed`` [rad/s], each
+        journal at its equilibrium under the reaction of the rotor pinned at its bearings
+        (centred when the rotor carries no static load)."""
+        reactions = pinned_reactions(self.rotor, self.static_force, sorted(self.bearings))
+        impedances = {}
+        for j, bearing in sorted(self.bearings.items()):
+            where = ({"load": tuple(-reactions[j])} if np.any(reactions[j])
+                     else {"eccentricity": (0.0, 0.0)})
+            impedances[j] = bearing.with_grid(self.film_grid).impedance_model(speed, **where)
+        return RotorOnGasFilms(self.rotor, speed, impedances, self.whirl_ratio, self.bushes)
 
 
 @dataclass(frozen=True, eq=False)
@@ -175,7 +285,7 @@ class FlexibleStability(OnsetMargin):
         """The summary as text lines (as :meth:`ThresholdSummary.lines`)."""
         th, rpm = self.threshold, _RPM
         crit = self.critical_speeds
-        out = [f"flexible rotor on the eight coefficients of each bearing; design speed: "
+        out = [f"flexible rotor on {self.system.film_model}; design speed: "
                f"{self.design_speed * rpm:,.0f} rpm; searched {self.speed_range[0] * rpm:,.0f} "
                f"to {self.speed_range[1] * rpm:,.0f} rpm",
                "critical speeds: " + (", ".join(f"{w * rpm:,.0f} rpm ({w / (2 * np.pi):.4g} "
@@ -202,7 +312,7 @@ class FlexibleStability(OnsetMargin):
         th, crit = self.threshold, self.critical_mode
         modes = sorted(self.design_modes.modes, key=lambda m: m.mode.damping_ratio)
         return {
-            "model": "flexible rotor (FE) on the eight coefficients of each bearing",
+            "model": f"flexible rotor (FE) on {self.system.film_model}",
             "design_speed_rpm": self.design_speed * _RPM,
             "speed_range_rpm": [v * _RPM for v in self.speed_range],
             "onset_speed_rpm": None if th.stable_range else th.speed * _RPM,
@@ -252,17 +362,20 @@ def _describe(mode: FEMode) -> str:
             f"largest at node {int(np.argmax(amp)) + 1}")
 
 
-def flexible_stability(design: Design, speed_range=None, points: int = 8,
-                       campbell_points: int = 25, count: int = 8) -> FlexibleStability:
+def flexible_stability(system: FlexibleSpeedSystem, design_speed: float, speed_range=None,
+                       points: int = 8, campbell_points: int = 25,
+                       count: int = 8) -> FlexibleStability:
     """Onset speed, whirl frequency, critical mode and margin of a flexible rotor.
 
     Parameters
     ----------
-    design : Design
-        A design with ``[shaft]``.
+    system : FlexibleSpeedSystem
+        The rotor on its bearings over speed (:attr:`stabkit.study.Study.flexible_system`
+        of a design with ``[shaft]``).
+    design_speed : float
+        Operating speed [rad/s].
     speed_range : (float, float), optional
-        Speeds to search [rad/s]; ``operating.speed_range``, or 0.05 to 3 times the design
-        speed.
+        Speeds to search [rad/s]; 0.05 to 3 times the design speed by default.
     points : int
         Starting grid of the threshold search.
     campbell_points : int
@@ -276,10 +389,9 @@ def flexible_stability(design: Design, speed_range=None, points: int = 8,
     FlexibleStability
     """
     t0 = time.perf_counter()
-    system = FlexibleSpeedSystem(design)
-    w = design.speed
+    w = _positive("design speed", design_speed, "rad/s")
     if speed_range is None:
-        speed_range = design.speed_range or (0.05 * w, 3.0 * w)
+        speed_range = (0.05 * w, 3.0 * w)
     lo, hi = (float(v) for v in speed_range)
     if int(campbell_points) != campbell_points or campbell_points < 2:
         raise InputError(f"campbell_points must be an integer >= 2, got {campbell_points}.")

@@ -30,7 +30,7 @@ from ..errors import InputError, matrix2
 from ..errors import positive as _positive
 from ..film.coefficients import FilmCoefficients
 from ..film.impedance import RationalImpedance
-from ..support import support_stiffness_matrix
+from ..limits import support_stiffness_matrix
 from .blocks import (MOTION, any_film_block, bush_block, bush_links, link, rotor_block,
                      support_block)
 
