@@ -40,7 +40,7 @@ References
 from __future__ import annotations
 
 import time as _time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -48,11 +48,9 @@ import numpy as np
 
 from .errors import InputError, JournalContact
 from .errors import positive as _positive
-from .fe_films import TRANSIENT_GRID
 from .fe_modes import modes_on_films
 from .film.geometry import BearingGeometry
 from .film.incompressible import minimum_film_thickness
-from .flexible import FlexibleSpeedSystem
 from .spectrum import Orbit, plot_comparison
 from .transient import TransientModel, TransientResult
 
@@ -384,18 +382,18 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
                       getattr(bearing, "geometry", None), tol, zeta)
 
 
-def nonlinear_check(system: FlexibleSpeedSystem, speeds: Sequence[float], duration: float,
+def nonlinear_check(models: Callable[[float], TransientModel], speeds: Sequence[float],
+                    duration: float,
                     *, node: int | None = None, revolutions: int = 10,
-                    tolerance: float = 0.1, grid: tuple[int, int] | None = TRANSIENT_GRID,
-                    **simulate) -> NonlinearCheck:
+                    tolerance: float = 0.1, **simulate) -> NonlinearCheck:
     """The nonlinear check of a flexible rotor on its oil bearings.
 
     Parameters
     ----------
-    system : FlexibleSpeedSystem
-        The rotor on its bearings (:attr:`stabkit.study.Study.flexible_system` of a design
-        with ``[shaft]``), whose :meth:`~FlexibleSpeedSystem.transient_model` is integrated
-        at each speed.
+    models : callable
+        Speed [rad/s] -> the rotor on the nonlinear films of its bearings at that speed,
+        integrated there (:meth:`stabkit.study.Study.transient_model` of a design with
+        ``[shaft]``, on the film grid of its transient).
     speeds : sequence of float
         Shaft speeds [rad/s].
     duration : float
@@ -406,9 +404,6 @@ def nonlinear_check(system: FlexibleSpeedSystem, speeds: Sequence[float], durati
         Revolutions at the end of each run that make the orbit.
     tolerance : float
         Agreement tolerance [-] (module docstring).
-    grid : (int, int) or None
-        Film grid of the transient (:data:`~stabkit.transient.TRANSIENT_GRID`); None keeps
-        the bearings' own.
     **simulate
         Further arguments of :meth:`TransientModel.simulate`.
 
@@ -417,7 +412,7 @@ def nonlinear_check(system: FlexibleSpeedSystem, speeds: Sequence[float], durati
     NonlinearCheck
     """
     t0 = _time.perf_counter()
-    points = tuple(check_speed(system.transient_model(w, grid), duration, node=node,
+    points = tuple(check_speed(models(w), duration, node=node,
                                revolutions=revolutions, tolerance=tolerance, **simulate)
                    for w in speeds)
     return NonlinearCheck(points, float(duration), float(tolerance),

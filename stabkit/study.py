@@ -580,9 +580,8 @@ class Study:
         revolutions = (settings.revolutions if settings is not None else 10) \
             if revolutions is None else revolutions
         self._needs_shaft(" to integrate in time")
-        return nonlinear_check(self.flexible_system, speeds, duration, node=node,
-                               revolutions=revolutions, tolerance=tolerance,
-                               grid=self._transient_grid, **simulate)
+        return nonlinear_check(self.transient_model, speeds, duration, node=node,
+                               revolutions=revolutions, tolerance=tolerance, **simulate)
 
     def applicable(self) -> tuple[str, ...]:
         """The analyses of :data:`ANALYSES` that the design supports: the check always;
