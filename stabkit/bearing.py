@@ -55,6 +55,17 @@ class CoefficientTable:
         Stiffness [N/m] and damping [N s/m], inertial frame.
     sommerfeld : ndarray (n,)
         S = mu N L D (R/c)^2 / W [-].
+
+    Examples
+    --------
+    The coefficients against speed under a constant load:
+
+    >>> bearing = JournalBearing(BearingGeometry.plain(length=0.05, diameter=0.1,
+    ...                                                clearance=100e-6),
+    ...                          Oil.iso_vg(32), grid=(48, 4))
+    >>> table = bearing.table(speeds=[100.0, 300.0], load=(0.0, -2000.0))
+    >>> table.K.shape, bool(table.eccentricity_ratio[0] > table.eccentricity_ratio[1])
+    ((2, 2, 2), True)
     """
 
     speeds: np.ndarray
@@ -130,6 +141,18 @@ class FrequencyTable:
         Journal positions / c [-].
     K, C : ndarray (n, m, 2, 2)
         Stiffness [N/m] and damping [N s/m] (damping at whirl ratio 0 is the limit).
+
+    Examples
+    --------
+    A gas film's coefficients depend on the whirl frequency:
+
+    >>> bearing = JournalBearing(BearingGeometry.plain(length=6e-3, diameter=6e-3,
+    ...                                                clearance=4e-6),
+    ...                          Gas.air(), grid=(24, 4))
+    >>> table = bearing.frequency_table(speeds=[20000.0], whirl_ratios=[0.0, 1.0],
+    ...                                 load=(0.0, -0.5))
+    >>> table.K.shape
+    (1, 2, 2, 2)
     """
 
     speeds: np.ndarray
@@ -209,6 +232,17 @@ class JournalBearing:
         Re = 41.2 sqrt(R/c), turbulence near Re = 2000). Oil only.
     ambient_pressure : float
         Ambient pressure p_a of a gas film [Pa].
+
+    Examples
+    --------
+    An axial-groove oil bearing from geometry to its equilibrium and coefficients:
+
+    >>> bearing = JournalBearing(BearingGeometry.axial_groove(length=0.05, diameter=0.1,
+    ...                                                       clearance=100e-6),
+    ...                          Oil.iso_vg(32, density=863.0), grid=(96, 6))
+    >>> eq = bearing.equilibrium(load=(0.0, -2500.0), speed=314.16)
+    >>> bool(0.0 < eq.eccentricity_ratio < 1.0), eq.K.shape
+    (True, (2, 2))
     """
 
     geometry: BearingGeometry

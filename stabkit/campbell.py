@@ -86,6 +86,17 @@ class RootLocus:
         Eigenvalues at each value [rad/s], conjugates included.
     design : float or None
         The design value of the parameter, marked on the plot.
+
+    Examples
+    --------
+    The eigenvalues as the support damping moves:
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> locus = support_root_locus(spindle, "damping", np.geomspace(1.0, 100.0, 4))
+    >>> locus.loci.shape[0]
+    4
     """
 
     parameter: str
@@ -155,6 +166,16 @@ class CampbellDiagram:
         Eigenvalues of the rotor and bush modes with Im(s) >= 0 at each speed [rad/s].
     threshold : ThresholdSpeed or None
         The onset of instability, marked on the plot when given.
+
+    Examples
+    --------
+    >>> def system_at(speed):
+    ...     film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.5 * 200.0 * speed,
+    ...                                       c_direct=200.0)
+    ...     return RotorBearingSystem(1.0, film)
+    >>> c = campbell_diagram(system_at, np.linspace(100.0, 3000.0, 5))
+    >>> c.frequencies.shape[0], bool(c.damping_ratios[-1].min() < 0 < c.damping_ratios[0].min())
+    (5, True)
     """
 
     speeds: np.ndarray
@@ -273,6 +294,16 @@ def campbell_diagram(system_at, speeds, threshold: ThresholdSpeed | None = None
     Returns
     -------
     CampbellDiagram
+
+    Examples
+    --------
+    >>> def system_at(speed):
+    ...     film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.5 * 200.0 * speed,
+    ...                                       c_direct=200.0)
+    ...     return RotorBearingSystem(1.0, film)
+    >>> c = campbell_diagram(system_at, np.linspace(100.0, 3000.0, 5))
+    >>> c.frequencies.shape[0], bool(c.damping_ratios[-1].min() < 0 < c.damping_ratios[0].min())
+    (5, True)
     """
     w = _speeds(speeds)
     rows = []
@@ -299,6 +330,17 @@ def support_root_locus(system: RotorBearingSystem, parameter: str, values) -> Ro
     Returns
     -------
     RootLocus
+
+    Examples
+    --------
+    The eigenvalues as the support damping moves:
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> locus = support_root_locus(spindle, "damping", np.geomspace(1.0, 100.0, 4))
+    >>> locus.loci.shape[0]
+    4
     """
     if parameter not in ("stiffness", "damping"):
         raise InputError(f"parameter must be \"stiffness\" or \"damping\", got "

@@ -62,6 +62,16 @@ class BearingSpec:
         :class:`~stabkit.bearing.JournalBearing`.
     ambient_pressure : float or None
         Ambient pressure p_a around a gas bearing [Pa]; None for an oil.
+
+    Examples
+    --------
+    The bearing of a design file as values: bore, lubricant and grid, solved later by the
+    study:
+
+    >>> from stabkit.examples import bundled_example
+    >>> spec = load_design(bundled_example("spindle")).bearing
+    >>> spec.type, spec.fluid.name, spec.is_gas
+    ('wave', 'air', True)
     """
 
     type: str
@@ -203,6 +213,15 @@ class Design:
         shaft and disks and the disk forces, along -y; None without ``[shaft]``.
     nonlinear : NonlinearCheckSettings or None
         The runs of ``[nonlinear_check]``; None when it is not asked for.
+
+    Examples
+    --------
+    A bundled design, read and validated (nothing is solved while reading):
+
+    >>> from stabkit.examples import bundled_example
+    >>> design = load_design(bundled_example("spindle_film_given"))
+    >>> design.rotor_mass, design.bearings, design.film.k_direct      # kg, -, N/m
+    (0.00667, 2, 472000.0)
     """
 
     name: str
@@ -628,6 +647,15 @@ def load_design(path_or_text: str | os.PathLike) -> Design:
     ------
     InputError
         When the file cannot be read or the design is invalid (see :func:`parse_design`).
+
+    Examples
+    --------
+    A bundled design, read and validated (nothing is solved while reading):
+
+    >>> from stabkit.examples import bundled_example
+    >>> design = load_design(bundled_example("spindle_film_given"))
+    >>> design.rotor_mass, design.bearings, design.film.k_direct      # kg, -, N/m
+    (0.00667, 2, 472000.0)
     """
     if isinstance(path_or_text, str) and "\n" in path_or_text:
         return parse_design(path_or_text)

@@ -19,6 +19,15 @@ class InputError(ValueError):
 
     The message is one sentence that names the field, the value and the allowed range or
     unit, so that the command-line interface can print it as it is.
+
+    Examples
+    --------
+    Every value a user can get wrong is refused in one sentence naming it:
+
+    >>> Oil(viscosity=-1.0)
+    Traceback (most recent call last):
+    ...
+    stabkit.errors.InputError: oil viscosity must be a finite positive number [Pa s], got -1.0.
     """
 
 
@@ -35,6 +44,14 @@ class ConvergenceError(RuntimeError):
         Number of iterations carried out.
     last_iterate : Any, optional
         The last iterate, for inspection.
+
+    Examples
+    --------
+    A solver that does not converge says so, with its residual and iterations:
+
+    >>> err = ConvergenceError("Newton did not converge", residual=1e-3, iterations=50)
+    >>> err.residual, err.iterations
+    (0.001, 50)
     """
 
     def __init__(self, message: str, residual: float, iterations: int,
@@ -61,6 +78,13 @@ class JournalContact(RuntimeError):
         Minimum film thickness at that step [m].
     limit : float
         Contact limit [m].
+
+    Examples
+    --------
+    Raised when a journal comes closer to its bore than the contact limit:
+
+    >>> issubclass(JournalContact, ConvergenceError) or issubclass(JournalContact, Exception)
+    True
     """
 
     def __init__(self, time: float, node: int, film_thickness: float, limit: float) -> None:

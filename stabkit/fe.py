@@ -195,6 +195,12 @@ class Shaft:
     rotary_inertia : bool
         Rotary inertia of the sections and their gyroscopic coupling; False for the
         Euler-Bernoulli (translational mass only) element.
+
+    Examples
+    --------
+    >>> shaft = Shaft.uniform(0.7, 0.03, 6)
+    >>> shaft.n_elements, round(shaft.mass, 4)
+    (6, 3.8644)
     """
 
     nodes: np.ndarray
@@ -404,6 +410,14 @@ class Disk:
         Polar moment of inertia I_p about the shaft axis [kg m^2]; 0 <= I_p <= 2 I_d.
     diametral_inertia : float
         Diametral moment of inertia I_d about a diameter through its centre [kg m^2].
+
+    Examples
+    --------
+    A steel disk of 200 mm diameter and 30 mm thickness on a 30 mm shaft:
+
+    >>> d = Disk.from_geometry(2, 0.2, 0.03, inner_diameter=0.03)
+    >>> round(d.mass, 3)
+    7.195
     """
 
     node: int
@@ -469,6 +483,13 @@ class LinearBearing:
         oil film's is for some bores and loads (the cross terms then hold it).
     damping : float or array_like (2, 2)
         C [N s/m], with a non-negative diagonal.
+
+    Examples
+    --------
+    >>> b = LinearBearing(0, stiffness=1e7, damping=100.0)
+    >>> b.stiffness
+    array([[10000000.,        0.],
+           [       0., 10000000.]])
     """
 
     node: int
@@ -852,6 +873,13 @@ class Unbalance:
         m e [kg m] (e.g. 3 g at 37 mm: 1.11e-4 kg m).
     phase : float
         Angle from x at t = 0 [rad].
+
+    Examples
+    --------
+    3 g at 37 mm on node 2:
+
+    >>> Unbalance(2, 3e-3 * 37e-3).magnitude
+    0.000111
     """
 
     node: int

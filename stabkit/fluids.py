@@ -89,6 +89,14 @@ class Oil:
         Density rho [kg/m^3].
     name : str
         Label for reports.
+
+    Examples
+    --------
+    >>> oil = Oil.iso_vg(32, density=863.0)
+    >>> oil.name
+    'ISO VG 32'
+    >>> round(Oil.from_kinematic(22e-6, 950.0).viscosity, 6)
+    0.0209
     """
 
     viscosity: float
@@ -210,6 +218,13 @@ class Gas:
     mu(T) = mu_ref (T / T_ref)^(3/2) (T_ref + S) / (T + S) (Sutherland [5]). The law fits
     air to better than about 1 % from 250 to 450 K; helium follows it less well (about
     0.6 % over the same range with the fitted constants, 2 % at 200 and 600 K).
+
+    Examples
+    --------
+    Air at 20 degC, Sutherland's law:
+
+    >>> round(Gas.air().viscosity * 1e6, 2)
+    18.13
     """
 
     name: str

@@ -56,6 +56,16 @@ class IsoDampingMap:
         Wall time of the evaluation [s].
     method : str
         How the values were computed.
+
+    Examples
+    --------
+    The least-stable damping ratio over the support's (K_e, C_e), seed Fig. 4:
+
+    >>> m = iso_damping_map(M_b=0.1, kappa=0.16, zeta_n=0.04, points=30)
+    >>> m.zeta.shape
+    (30, 30)
+    >>> bool(m.optimum[2] > 0)
+    True
     """
 
     K_e: np.ndarray
@@ -269,6 +279,16 @@ def iso_damping_map(M_b: float, kappa: float, zeta_n: float,
     Returns
     -------
     IsoDampingMap
+
+    Examples
+    --------
+    The least-stable damping ratio over the support's (K_e, C_e), seed Fig. 4:
+
+    >>> m = iso_damping_map(M_b=0.1, kappa=0.16, zeta_n=0.04, points=30)
+    >>> m.zeta.shape
+    (30, 30)
+    >>> bool(m.optimum[2] > 0)
+    True
     """
     nk, nc = _points(points)
     groups = DimensionlessGroups(kappa, zeta_n, M_b, *(design or (None, None)))
@@ -296,6 +316,17 @@ def iso_damping_map_si(system: RotorBearingSystem, k_e=None, c_e=None, points=20
     IsoDampingMap
         With ``dimensional=True``; ``k_e`` and ``c_e`` give the physical axes. Films with
         cross-coupled damping or anisotropy are handled exactly (no eq. 17 reduction).
+
+    Examples
+    --------
+    The map of a rotor-bearing system in SI units:
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> m = iso_damping_map_si(spindle, points=30)
+    >>> bool(m.optimum[2] > modal_analysis(spindle.model()).least_stable.damping_ratio)
+    True
     """
     nk, nc = _points(points)
     k_s, c_s = system.film.k_direct, system.film.c_direct
@@ -319,6 +350,20 @@ def rank_hardware(system: RotorBearingSystem, hardware) -> list[tuple]:
     -------
     list of (HardwareOption, float)
         Each option with the least-stable damping ratio it gives [-], in decreasing order.
+
+    Examples
+    --------
+    Rank the support hardware on offer by the damping it gives:
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> sfd = SqueezeFilmDamper(3.8e-3, 4.3e-3, 100e-6, Oil.silicone(1))
+    >>> offers = SupportHardware({"soft": 0.02e6, "stiff": 0.4e6}, sfd,
+    ...                          {"22 cSt": Oil.from_kinematic(22e-6, 950.0)})
+    >>> best, zeta = rank_hardware(spindle, offers)[0]
+    >>> bool(zeta > modal_analysis(spindle.model()).least_stable.damping_ratio)
+    True
     """
     options = hardware.options()
     model = AffineSupportModel.from_system(system)

@@ -155,6 +155,15 @@ class Certificate:
         The margins (:meth:`margins`) found when the certificate was issued.
     verified : bool
         Whether :meth:`verify` passed when the certificate was issued.
+
+    Examples
+    --------
+    A certificate is checked with exact linear algebra, not with the solver's status:
+
+    >>> best = design_support(0.1, (0.5, 0.05))
+    >>> cert = best.certificates[0]
+    >>> cert.kind, bool(cert.verify())
+    ('damping', True)
     """
 
     kind: str
@@ -264,6 +273,19 @@ class SupportDesign:
         Accepted iterates in order; within a phase the value never decreases.
     message : str
         What happened, in one or two sentences.
+
+    Examples
+    --------
+    The best support of the spindle within bounds, with a certificate:
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> best = design_support_si(spindle, k_e=(0.01e6, 0.2e6), c_e=(3.0, 60.0))
+    >>> best.status, bool(best.value > modal_analysis(spindle.model()).least_stable.damping_ratio)
+    ('ok', True)
+    >>> all(c.verify() for c in best.certificates)
+    True
     """
 
     objective: str
@@ -1132,6 +1154,19 @@ def design_support_si(systems, k_e, c_e, *, objective: str = "damping",
        1178-1186.
     .. [2] M. Chilali, P. Gahinet, IEEE Trans. Automatic Control 41(3) (1996) 358-367.
     .. [3] T. Waumans et al., J. Micromech. Microeng. 21 (2011) 104014, section 3.1.
+
+    Examples
+    --------
+    The best support of the spindle within bounds, with a certificate:
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> best = design_support_si(spindle, k_e=(0.01e6, 0.2e6), c_e=(3.0, 60.0))
+    >>> best.status, bool(best.value > modal_analysis(spindle.model()).least_stable.damping_ratio)
+    ('ok', True)
+    >>> all(c.verify() for c in best.certificates)
+    True
     """
     systems = [systems] if isinstance(systems, RotorBearingSystem) else list(systems)
     if not systems:

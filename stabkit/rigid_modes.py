@@ -163,6 +163,16 @@ def rigid_rotor_modes(rotor: RigidRotor, model: ct.StateSpace,
     Returns
     -------
     RigidRotorModes
+
+    Examples
+    --------
+    Each mode labelled cylindrical or conical:
+
+    >>> rotor = RigidRotor.cylinder(6e-3, 30e-3)
+    >>> film = FilmCoefficients.isotropic(0.236e6, 0.0, 1.5)
+    >>> modes = rigid_rotor_modes(rotor, two_bearing_model(rotor, 0.0, (film, film)))
+    >>> sorted({m.kind for m in modes.modes})
+    ['conical', 'cylindrical']
     """
     names = [f"rotor_{s}" for s in RIGID_ROTOR_STATES[:4]]
     if not set(names) <= set(model.state_labels):

@@ -74,6 +74,14 @@ class RuleResult:
         Where the rule comes from.
     note : str
         Why the status is what it is, when that is not obvious.
+
+    Examples
+    --------
+    The support rules of Waumans et al. (2011) on the dimensionless groups:
+
+    >>> g = DimensionlessGroups(kappa=0.16, zeta_n=0.04, M_b=0.22, K_e=0.085, C_e=5.7)
+    >>> [(r.rule, r.status) for r in evaluate_rules(g)][:3]
+    [('bush_mass_ratio', 'fail'), ('support_stiffness_ratio', 'pass'), ('support_damping_ratio', 'pass')]
     """
 
     rule: str
@@ -135,6 +143,14 @@ def evaluate_rules(groups: DimensionlessGroups, zeta_min: float | None = None,
     list of RuleResult
         In the order of :data:`RULES`. Each rule passes at its limit and fails just past it
         (strict limits, the C_e range and the least damping ratio, fail at the limit).
+
+    Examples
+    --------
+    The support rules of Waumans et al. (2011) on the dimensionless groups:
+
+    >>> g = DimensionlessGroups(kappa=0.16, zeta_n=0.04, M_b=0.22, K_e=0.085, C_e=5.7)
+    >>> [(r.rule, r.status) for r in evaluate_rules(g)][:3]
+    [('bush_mass_ratio', 'fail'), ('support_stiffness_ratio', 'pass'), ('support_damping_ratio', 'pass')]
     """
     severities = dict(severities or {})
     for name, sev in severities.items():
@@ -215,6 +231,15 @@ class DesignCheck:
         Map over the support (None for a rigid mount).
     name : str
         Design name.
+
+    Examples
+    --------
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> check = check_design(spindle, points=30)
+    >>> check.passed, [r.status for r in check.results if r.rule == "bush_mass_ratio"]
+    (False, ['fail'])
     """
 
     results: list[RuleResult]
@@ -316,6 +341,15 @@ def check_design(system: RotorBearingSystem, severities: dict[str, str] | None =
     Returns
     -------
     DesignCheck
+
+    Examples
+    --------
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
+    ...                              support_stiffness=0.04e6, support_damping=17.0)
+    >>> check = check_design(spindle, points=30)
+    >>> check.passed, [r.status for r in check.results if r.rule == "bush_mass_ratio"]
+    (False, ['fail'])
     """
     modes = modal_analysis(system.model())
     groups = system.groups()

@@ -96,6 +96,16 @@ class FullSpectrum:
         Length of the record N dt [s].
     label : str
         Name for plots.
+
+    Examples
+    --------
+    A forward circular orbit at the shaft speed is order +1 only:
+
+    >>> t = np.arange(256) / 256
+    >>> s = full_spectrum(t, np.cos(2 * np.pi * 4 * t), np.sin(2 * np.pi * 4 * t),
+    ...                   speed=2 * np.pi * 4)
+    >>> round(s.amplitude(1), 12), round(s.amplitude(-1), 12)
+    (1.0, 0.0)
     """
 
     frequencies: np.ndarray
@@ -264,6 +274,14 @@ class Orbit:
         clearance circle of a plain bore, the lobed outline of a lobed one).
     label : str
         Name for plots (e.g. "linear", "nonlinear").
+
+    Examples
+    --------
+    >>> t = np.arange(256) / 256
+    >>> orbit = Orbit(t, 2e-6 * np.cos(2 * np.pi * 4 * t), 1e-6 * np.sin(2 * np.pi * 4 * t),
+    ...               speed=2 * np.pi * 4)
+    >>> round(orbit.spectrum().amplitude(1) * 1e6, 12), round(orbit.spectrum().amplitude(-1) * 1e6, 12)
+    (1.5, 0.5)
     """
 
     time: np.ndarray
@@ -373,6 +391,16 @@ def plot_comparison(orbits: Mapping[str, Orbit], clearance: bool = False,
     -------
     matplotlib.figure.Figure
         The orbit panel first, then one full-spectrum panel per orbit (common scale).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> t = np.arange(256) / 256
+    >>> orbit = Orbit(t, np.cos(2 * np.pi * 4 * t), np.sin(2 * np.pi * 4 * t), speed=8 * np.pi)
+    >>> fig = plot_comparison({"linear": orbit, "nonlinear": orbit})
+    >>> len(fig.axes)
+    3
     """
     import matplotlib.pyplot as plt
 

@@ -61,6 +61,13 @@ class Mode:
     time_unit : str
         Unit of the eigenvalue and frequencies ("rad/s", or "omega_n" for a normalised
         model).
+
+    Examples
+    --------
+    >>> film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.0, c_direct=200.0)
+    >>> mode = modal_analysis(rigid_support_model(1.0, film)).least_stable
+    >>> round(mode.damping_ratio, 6), round(mode.natural_freq, 3)
+    (0.1, 1000.0)
     """
 
     eigenvalue: complex
@@ -98,6 +105,13 @@ class ModalAnalysis:
         Every eigenvalue of the state matrix, including conjugates.
     time_unit : str
         What the frequencies are measured in ("rad/s", or "omega_n" for a normalised model).
+
+    Examples
+    --------
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> modes = modal_analysis(rigid_support_model(3.335e-3, film))
+    >>> modes.stable, modes.least_stable.whirl
+    (False, 'forward')
     """
 
     modes: list[Mode]
@@ -191,6 +205,17 @@ def modal_analysis(model: ct.StateSpace | np.ndarray, time_unit: str = "rad/s",
     decomposes into a forward circular orbit of radius |x + i y|/2 and a backward one of
     radius |x - i y|/2; the mode is called forward when the forward radii dominate (sum of
     squares over the stations).
+
+    Examples
+    --------
+    The undamped point mass on a spring: one pair of modes at sqrt(k/m).
+
+    >>> film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.0, c_direct=0.0)
+    >>> modes = modal_analysis(rigid_support_model(1.0, film))
+    >>> [round(m.natural_freq, 6) for m in modes.modes]
+    [1000.0, 1000.0]
+    >>> abs(round(modes.least_stable.damping_ratio, 12))
+    0.0
     """
     if isinstance(model, ct.StateSpace):
         A = np.asarray(model.A, dtype=float)
@@ -245,6 +270,12 @@ class RigidSupportCriterion:
         |k_ij| [N/m] of the dimensional form (eq. 13).
     k_cross_limit : float or None
         sqrt(k_ii/m) c_ii [N/m], the right-hand side of eq. 13.
+
+    Examples
+    --------
+    >>> crit = rigid_support_criterion(kappa=0.1, zeta_n=0.06)
+    >>> crit.stable, round(crit.margin, 12)
+    (True, 0.02)
     """
 
     kappa: float
@@ -279,6 +310,16 @@ def rigid_support_criterion(mass: float | None = None, film: FilmCoefficients | 
     Returns
     -------
     RigidSupportCriterion
+
+    Examples
+    --------
+    kappa <= 2 zeta_n (seed eq. 12): this film's cross-coupling is too strong for the
+    rotor on a rigid support.
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> crit = rigid_support_criterion(3.335e-3, film)
+    >>> crit.stable, round(crit.margin, 4)
+    (False, -0.0875)
     """
     from .models import DimensionlessGroups
 
@@ -313,6 +354,16 @@ class RigidRotorThreshold:
     dimensionless_critical_mass : float or None
         omega sqrt(c M_c / W), the handbook's dimensionless critical mass (Fig. 15), when
         ``load`` and ``clearance`` are given [-]; its square is Lund's M_c c omega^2 / W.
+
+    Examples
+    --------
+    The mass at which a rigid rotor on an isotropic film reaches the threshold: the
+    whirl frequency is k_cross / c_direct and m_crit = k_direct / whirl_freq**2.
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> t = rigid_rotor_threshold(film)
+    >>> round(t.whirl_freq, 3), round(t.critical_mass * 1e3, 4)
+    (25666.667, 0.7165)
     """
 
     k_equivalent: float
@@ -356,6 +407,16 @@ def rigid_rotor_threshold(film: FilmCoefficients, load: float | None = None,
     Returns
     -------
     RigidRotorThreshold
+
+    Examples
+    --------
+    The mass at which a rigid rotor on an isotropic film reaches the threshold: the
+    whirl frequency is k_cross / c_direct and m_crit = k_direct / whirl_freq**2.
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> t = rigid_rotor_threshold(film)
+    >>> round(t.whirl_freq, 3), round(t.critical_mass * 1e3, 4)
+    (25666.667, 0.7165)
     """
     K, C = film.K, film.C
     trace_c = C[0, 0] + C[1, 1]
@@ -422,6 +483,19 @@ def whirl_consistent_mode(system_at, whirl_freq: float, tol: float = 1e-8,
     ------
     ConvergenceError
         When the frequency does not settle.
+
+    Examples
+    --------
+    The mode whose frequency equals the whirl frequency at which the (frequency-dependent)
+    film was evaluated, by fixed-point iteration:
+
+    >>> def system_at(whirl_freq):
+    ...     film = FilmCoefficients.isotropic(k_direct=1e6 + 0.1 * whirl_freq, k_cross=0.0,
+    ...                                       c_direct=100.0)
+    ...     return RotorBearingSystem(1.0, film)
+    >>> w = whirl_consistent_mode(system_at, 1000.0)
+    >>> bool(abs(w.mode.damped_freq - w.whirl_freq) < 1e-6 * w.whirl_freq)
+    True
     """
     from .errors import ConvergenceError
 
@@ -455,6 +529,18 @@ class ThresholdSpeed:
         Model evaluations (grid and root finding).
     stable_range : bool
         True when no onset was found in the range (the system is stable throughout).
+
+    Examples
+    --------
+    The speed at which a system of speed-dependent coefficients becomes unstable:
+
+    >>> def system_at(speed):
+    ...     film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.5 * 200.0 * speed,
+    ...                                       c_direct=200.0)
+    ...     return RotorBearingSystem(1.0, film)
+    >>> t = threshold_speed(system_at, (100.0, 10000.0))
+    >>> round(t.speed, 3), round(t.whirl_ratio, 6)
+    (2000.0, 0.5)
     """
 
     speed: float
@@ -493,6 +579,18 @@ def threshold_speed(system_at, speeds, points: int = 8, xtol: float = 1e-7
     Returns
     -------
     ThresholdSpeed
+
+    Examples
+    --------
+    The speed at which a system of speed-dependent coefficients becomes unstable:
+
+    >>> def system_at(speed):
+    ...     film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.5 * 200.0 * speed,
+    ...                                       c_direct=200.0)
+    ...     return RotorBearingSystem(1.0, film)
+    >>> t = threshold_speed(system_at, (100.0, 10000.0))
+    >>> round(t.speed, 3), round(t.whirl_ratio, 6)
+    (2000.0, 0.5)
     """
     from scipy.optimize import brentq
 

@@ -648,7 +648,20 @@ class Study:
 
 def run(design: Design, analyses: Iterable[str] | None = None, **options: dict
         ) -> StudyResult:
-    """``Study(design).run(analyses, **options)``: see :meth:`Study.run`."""
+    """``Study(design).run(analyses, **options)``: see :meth:`Study.run`.
+
+    Examples
+    --------
+    The analyses a design asks for, in one picklable result with a strict-JSON form:
+
+    >>> import json
+    >>> from stabkit.examples import bundled_example
+    >>> result = run(load_design(bundled_example("spindle_film_given")), ["check"])
+    >>> result.check.passed
+    True
+    >>> json.loads(json.dumps(result.to_dict(), allow_nan=False))["check"]["passed"]
+    True
+    """
     return Study(design).run(analyses, **options)
 
 
@@ -679,6 +692,18 @@ class StudyResult:
         The warnings the analyses gave, each once.
     elapsed : float
         Wall time of the analyses [s].
+
+    Examples
+    --------
+    The analyses a design asks for, in one picklable result with a strict-JSON form:
+
+    >>> import json
+    >>> from stabkit.examples import bundled_example
+    >>> result = run(load_design(bundled_example("spindle_film_given")), ["check"])
+    >>> result.check.passed
+    True
+    >>> json.loads(json.dumps(result.to_dict(), allow_nan=False))["check"]["passed"]
+    True
     """
 
     design: Design

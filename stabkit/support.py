@@ -66,6 +66,14 @@ class SqueezeFilmDamper:
     InputError
         For a non-positive or non-finite dimension, c / R >= 0.05, an unknown ``ends`` or
         ``film``, or an ``oil`` that is not an :class:`~stabkit.fluids.Oil`.
+
+    Examples
+    --------
+    Damping of a short open-ended squeeze film (seed 002, eq. 15):
+
+    >>> sfd = SqueezeFilmDamper(3.8e-3, 4.3e-3, 100e-6, Oil.silicone(1))
+    >>> bool(sfd.damping() > 0)
+    True
     """
 
     radius: float
@@ -314,6 +322,14 @@ class Elastomer:
        stiffness and part of its damping.
     .. [2] J. D. Ferry, Viscoelastic Properties of Polymers, Wiley (1980): complex modulus and
        loss factor.
+
+    Examples
+    --------
+    An O-ring as a spring with a loss factor: k (1 + i eta).
+
+    >>> ring = Elastomer(0.04e6, loss_factor=0.3)
+    >>> complex(ring.impedance(1000.0))
+    (40000+12000j)
     """
 
     stiffness: float

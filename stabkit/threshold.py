@@ -86,6 +86,17 @@ class ThresholdSummary(OnsetMargin):
         Films solved (the rest came from the cache).
     elapsed : float
         Wall time [s].
+
+    Examples
+    --------
+    Oil whip of a heavy rotor on a plain bearing: the onset at a whirl of half the speed.
+
+    >>> bearing = JournalBearing(BearingGeometry.plain(0.05, 0.1, 100e-6), Oil.iso_vg(32),
+    ...                          grid=(48, 4))
+    >>> system = SpeedDependentSystem(bearing, 50.0, load=(0.0, -2000.0))
+    >>> summary = threshold_summary(system, 300.0, (50.0, 3000.0), campbell_points=5)
+    >>> summary.stable_at_design_speed, round(summary.threshold.whirl_ratio, 1)
+    (True, 0.5)
     """
 
     design_speed: float
@@ -176,6 +187,17 @@ def threshold_summary(system: SpeedDependentSystem, design_speed: float,
     Returns
     -------
     ThresholdSummary
+
+    Examples
+    --------
+    Oil whip of a heavy rotor on a plain bearing: the onset at a whirl of half the speed.
+
+    >>> bearing = JournalBearing(BearingGeometry.plain(0.05, 0.1, 100e-6), Oil.iso_vg(32),
+    ...                          grid=(48, 4))
+    >>> system = SpeedDependentSystem(bearing, 50.0, load=(0.0, -2000.0))
+    >>> summary = threshold_summary(system, 300.0, (50.0, 3000.0), campbell_points=5)
+    >>> summary.stable_at_design_speed, round(summary.threshold.whirl_ratio, 1)
+    (True, 0.5)
     """
     t0 = time.perf_counter()
     w = positive("design speed", design_speed, "rad/s")

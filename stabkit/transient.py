@@ -786,6 +786,15 @@ class TransientResult:
     bush_displacement : ndarray (n + 1, n_bushes, 2) or None
         x and y of each floating bush, in the order of the bearing nodes [m]; None for
         rigid housings.
+
+    Examples
+    --------
+    >>> rotor = FERotor.uniform(0.7, 0.03, 6)
+    >>> film = FilmCoefficients.isotropic(1e7, 0.0, 1e3)
+    >>> model = TransientModel(rotor, 100.0, {0: film, 6: film}, unbalance=(Unbalance(3, 1e-4),))
+    >>> result = model.simulate(0.2)
+    >>> result.displacement.shape          # (time steps + 1, nodes, x and y)
+    (221, 7, 2)
     """
 
     model: TransientModel

@@ -81,6 +81,17 @@ class FilmCoefficients:
     Notes
     -----
     The force on the journal is f = f0 - K q - C q_dot (module docstring).
+
+    Examples
+    --------
+    A centred film (seed eq. 3): equal direct terms, skew cross-coupling.
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> film.K
+    array([[472000.,  77000.],
+           [-77000., 472000.]])
+    >>> film.k_cross, film.is_isotropic
+    (77000.0, True)
     """
 
     K: np.ndarray

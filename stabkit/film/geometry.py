@@ -73,6 +73,14 @@ class Lobe:
         Number of waves around the full circumference.
     wave_phase : float
         Angle of a largest film thickness of the wave [rad].
+
+    Examples
+    --------
+    An elliptical bore is two lobes of 180 degrees with a preload (seed 001, Fig. 2):
+
+    >>> g = BearingGeometry.elliptical(length=0.05, diameter=0.1, clearance=100e-6, preload=0.5)
+    >>> [round(lobe.preload, 2) for lobe in g.lobes]
+    [0.5, 0.5]
     """
 
     start: float
@@ -117,6 +125,12 @@ class Groove:
         Angular width [rad], >= 0 (0: a feed line).
     pressure : float
         Supply pressure above ambient [Pa].
+
+    Examples
+    --------
+    >>> g = BearingGeometry.axial_groove(length=0.05, diameter=0.1, clearance=100e-6)
+    >>> len(g.grooves)
+    2
     """
 
     center: float
@@ -179,6 +193,14 @@ class BearingGeometry:
     Use the constructors :meth:`plain`, :meth:`axial_groove`, :meth:`partial_arc`,
     :meth:`lobed`, :meth:`elliptical`, :meth:`three_lobe`, :meth:`four_lobe` and
     :meth:`offset_halves`.
+
+    Examples
+    --------
+    >>> g = BearingGeometry.plain(length=0.05, diameter=0.1, clearance=100e-6)
+    >>> g.radius, len(g.lobes)
+    (0.05, 1)
+    >>> g.film_thickness(np.array([0.0, np.pi]), np.array([0, 0]), 0.5, 0.0)  # h / c
+    array([0.5, 1.5])
     """
 
     length: float

@@ -64,6 +64,14 @@ def rotor_block(mass: float, name: str = "rotor") -> ct.StateSpace:
     control.StateSpace
         States ``x, y, vx, vy``; inputs ``Fx_film, Fy_film`` (film force on the journal)
         and ``Fx_ext, Fy_ext`` (external force, e.g. unbalance) [N]; outputs the states.
+
+    Examples
+    --------
+    The point mass: the film force and an external force in, its motion out.
+
+    >>> rotor = rotor_block(3.335e-3)
+    >>> rotor.nstates, rotor.input_labels
+    (4, ['Fx_film', 'Fy_film', 'Fx_ext', 'Fy_ext'])
     """
     return _mass_block(_positive("rotor mass", mass), name, ["film", "ext"])
 
@@ -83,6 +91,12 @@ def bush_block(mass: float, name: str = "bush") -> ct.StateSpace:
     control.StateSpace
         States ``x, y, vx, vy`` (absolute bush motion x_b, y_b); inputs ``Fx_film, Fy_film``
         (film reaction on the bush) and ``Fx_support, Fy_support`` [N]; outputs the states.
+
+    Examples
+    --------
+    >>> bush = bush_block(0.74e-3)
+    >>> bush.nstates
+    4
     """
     return _mass_block(_positive("bush mass", mass), name, ["film", "support"])
 
@@ -107,6 +121,15 @@ def film_block(film: FilmCoefficients, relative: bool = True,
         No states. Inputs ``x, y, vx, vy`` of the journal (and ``xb, yb, vxb, vyb`` of the
         bush when ``relative``); outputs ``Fx, Fy`` on the journal and, when ``relative``,
         ``Fbx, Fby`` = -(Fx, Fy) on the bush [N].
+
+    Examples
+    --------
+    A film of constant coefficients has no states: it is a static gain from the journal
+    motion relative to the bush to the film force.
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> film_block(film).nstates
+    0
     """
     KC = np.hstack([film.K, film.C])          # f = -[K C] [q; q_dot]
     inputs = ["x", "y", "vx", "vy"]
@@ -198,6 +221,11 @@ def support_block(stiffness, damping, name: str = "support") -> ct.StateSpace:
     control.StateSpace
         Inputs ``x, y, vx, vy`` of the bush; outputs ``Fx, Fy`` on the bush [N]; states
         only for a frequency-dependent stiffness.
+
+    Examples
+    --------
+    >>> support_block(0.04e6, 17.0).nstates
+    0
     """
     c = matrix2("support damping", damping)
     if isinstance(stiffness, RationalImpedance):

@@ -93,6 +93,15 @@ def fe_rotor_model(rotor: FERotor, speed: float, bearing_nodes: Sequence[int],
         their rates ``n<j>_vx, ..., n<j>_theta_vy``; reduced model ``n<j>_x, n<j>_y``
         (interface translations), ``m<k>_x, m<k>_y`` (pinned-mode amplitudes in the two
         planes) and their rates ``n<j>_vx``, ``m<k>_vx``, ....
+
+    Examples
+    --------
+    The FE rotor as a python-control block with the bearing forces as inputs:
+
+    >>> rotor = FERotor(Shaft.uniform(0.7, 0.03, 6))
+    >>> model = fe_rotor_model(rotor, 0.0, bearing_nodes=[0, 6])
+    >>> model.ninputs, model.nstates
+    (4, 56)
     """
     omega = finite("speed", speed, "rad/s")
     nodes = rotor.node_indices(bearing_nodes, "bearing")
@@ -175,6 +184,16 @@ def fe_rotor_bearing_model(rotor: FERotor, speed: float, films: Mapping, bush_ma
     control.StateSpace
         Inputs ``Fx_<j>, Fy_<j>`` [N] at the force nodes; outputs ``x_<j>, y_<j>`` [m] at
         the bearing and force nodes and, on supports, ``xb_<j>, yb_<j>`` [m] of each bush.
+
+    Examples
+    --------
+    The FE rotor on two bearings' films:
+
+    >>> rotor = FERotor(Shaft.uniform(0.7, 0.03, 6))
+    >>> film = FilmCoefficients.isotropic(k_direct=1e7, k_cross=0.0, c_direct=1e3)
+    >>> model = fe_rotor_bearing_model(rotor, 100.0, {0: film, 6: film})
+    >>> bool(np.all(np.linalg.eigvals(model.A).real < 0))
+    True
     """
     if not isinstance(films, Mapping) or not films:
         raise InputError("films must be a mapping from bearing node to FilmCoefficients or "

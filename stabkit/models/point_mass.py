@@ -56,6 +56,14 @@ def rigid_support_model(mass: float, film: FilmCoefficients | RationalImpedance
     control.StateSpace
         States ``rotor_x, rotor_y, rotor_vx, rotor_vy`` (and the film's); inputs
         ``Fx_ext, Fy_ext`` [N]; outputs ``x, y`` (rotor displacement) [m].
+
+    Examples
+    --------
+    The rigid rotor on its film: four states (x, y and their velocities).
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> rigid_support_model(3.335e-3, film).nstates
+    4
     """
     rotor = rotor_block(mass)
     fb = any_film_block(film, relative=False)
@@ -89,6 +97,14 @@ def flexible_support_model(mass: float, film: FilmCoefficients | RationalImpedan
     control.StateSpace
         States ``rotor_*`` and ``bush_*``; inputs ``Fx_ext, Fy_ext`` [N]; outputs ``x, y``
         (rotor) and ``xb, yb`` (bush) [m].
+
+    Examples
+    --------
+    With the bush on a flexible, damped support: eight states.
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> flexible_support_model(3.335e-3, film, 0.74e-3, 0.04e6, 17.0).nstates
+    8
     """
     blocks = [rotor_block(mass), any_film_block(film, relative=True), bush_block(bush_mass),
               support_block(support_stiffness, support_damping)]
@@ -118,6 +134,15 @@ class DimensionlessGroups:
         be chosen (a map over it, say).
     C_e : float or None
         Support damping ratio c_e / c_ii [-].
+
+    Examples
+    --------
+    The seed paper's groups of a rotor of 3.335 g on that film:
+
+    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
+    >>> g = DimensionlessGroups.from_si(3.335e-3, film)
+    >>> round(g.kappa, 4), round(g.zeta_n, 4)
+    (0.1631, 0.0378)
     """
 
     kappa: float

@@ -137,6 +137,16 @@ def two_bearing_model(rotor: RigidRotor, speed: float, films, bush_mass=None,
         blocks have states); inputs ``Fx_ext, Fy_ext`` [N], ``Mx_ext, My_ext`` [N m] at the
         centre of mass; outputs ``x1, y1, x2, y2`` (journal at each bearing) and, on a
         support, ``xb1, yb1, xb2, yb2`` (bushes) [m].
+
+    Examples
+    --------
+    The seed's spindle as a rigid rotor on two films, each in a bush on its support:
+
+    >>> rotor = RigidRotor.cylinder(6e-3, 30e-3)
+    >>> film = FilmCoefficients.isotropic(0.236e6, 0.0385e6, 1.5)
+    >>> model = two_bearing_model(rotor, 5e4, (film, film), 0.74e-3, 0.04e6, 17.0)
+    >>> model.nstates, model.output_labels[:4]
+    (16, ['x1', 'y1', 'x2', 'y2'])
     """
     films = two_films(films)
     bushes = bearing_supports(bush_mass, support_stiffness, support_damping)
