@@ -4,7 +4,7 @@ The rotor of :mod:`stabkit.examples.viana2022` (FE shaft, disk, journal sleeves)
 elliptical or three-lobe bearings, preload 0.25 and 0.8, at 15, 30, 35, 45 and 60 Hz: the
 first critical speed, the Sommerfeld numbers, the orbits at bearing 1 (the paper's Figs.
 5 to 8) and the full-spectrum peaks of the linear and nonlinear models against the paper's
-Tables 1 to 4 (tests/data/viana2022_full_spectrum.csv); and, from the linear model only, the
+Tables 1 to 4 (stabkit/validation/data/viana2022_full_spectrum.csv); and, from the linear model only, the
 critical speed of the alternatives the paper leaves open and the settled +1x amplitude
 against speed, which explain the 35 Hz runs. Nothing is tuned.
 
@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA = ROOT / "tests" / "data" / "viana2022_full_spectrum.csv"
+DATA = ROOT / "stabkit" / "validation" / "data" / "viana2022_full_spectrum.csv"
 HEADING = "## The lobed-bearing rotor of Viana et al. (2022): orbits and full spectra"
 CASES = (("elliptical", 0.25, 1), ("elliptical", 0.8, 2), ("three_lobe", 0.25, 3),
          ("three_lobe", 0.8, 4))

@@ -3,7 +3,7 @@
 Run:  PYTHONPATH=. python scripts/make_film_validation.py
 
 Every number in docs/validation-film.md comes from this script (nothing is typed in by hand
-except the published tables, which are read from tests/data).
+except the published tables, which are read from stabkit/validation/data).
 The script is deterministic: it prints what it writes, and the wall time to stdout only.
 
 Contents of the document
@@ -50,8 +50,8 @@ from stabkit.fluids import Oil  # noqa: E402
 DOCS = ROOT / "docs"
 OUT = DOCS / "validation-film.md"
 FIGS = DOCS / "figures" / "film"
-RB_CSV = Path(__file__).resolve().parents[1] / "tests" / "data" / "raimondi_boyd_1958.csv"
-DATA = ROOT / "tests" / "data"
+RB_CSV = ROOT / "stabkit" / "validation" / "data" / "raimondi_boyd_1958.csv"
+DATA = ROOT / "stabkit" / "validation" / "data"
 
 # A generic bearing for the dimensionless comparisons: every compared quantity is
 # dimensionless, so these values only set the scales.
@@ -333,7 +333,7 @@ def fig_grid(summaries: dict) -> None:
 def raimondi_boyd() -> tuple[list[str], dict]:
     rows = read_csv(RB_CSV)
     out = ["## 2. Raimondi & Boyd (1958): full bearing fed at its maximum film", "",
-           "Source: `tests/data/raimondi_boyd_1958.csv` (Raimondi and Boyd, ASLE Trans. 1 (1958) 159-209, as "
+           "Source: `stabkit/validation/data/raimondi_boyd_1958.csv` (Raimondi and Boyd, ASLE Trans. 1 (1958) 159-209, as "
            "reprinted in Shigley and Hamrock; README there). Each row: "
            "`BearingGeometry.plain(..., feed_at_max_film=True)`, journal placed at "
            "(eps, 0) with `JournalBearing.solve` (the inverse problem; the load is minus "
@@ -465,7 +465,7 @@ def lund_thomsen() -> tuple[list[str], dict]:
     path = DATA / "lund_thomsen_1978_two_axial_groove.csv"
     out = ["## 3. Published dynamic-coefficient tables", "",
            "### Lund & Thomsen (1978), two-axial-groove bearing", "",
-           f"Source: `tests/data/{path.name}` (README there: L/D = 0.5 is the DTU course copy "
+           f"Source: `stabkit/validation/data/{path.name}` (README there: L/D = 0.5 is the DTU course copy "
            "of the whole table, L/D = 1 five rows quoted by ROSS). Geometry as stated there "
            "(second-hand, from ROSS): two 20 deg axial grooves at the horizontal split "
            "(0 and 180 deg), ambient groove pressure, Swift-Stieber film. For each row the "
@@ -512,7 +512,7 @@ def lund_thomsen() -> tuple[list[str], dict]:
 def lund_elliptical() -> tuple[list[str], dict]:
     path = DATA / "lund_thomsen_1978_elliptical.csv"
     out = ["### Lund & Thomsen (1978), elliptical bearing, preload 0.5, L/D = 1", "",
-           f"Source: `tests/data/{path.name}` (four rows quoted by ROSS). Definitions as "
+           f"Source: `stabkit/validation/data/{path.name}` (four rows quoted by ROSS). Definitions as "
            "stated there: two lobes with 20 deg grooves at the horizontal split "
            "(`BearingGeometry.elliptical(..., preload=0.5, groove_width=20 deg)`), load "
            "through the middle of the lower lobe, every group on the pad (lobe) clearance "
@@ -553,7 +553,7 @@ def someya() -> tuple[list[str], dict]:
     out = ["### Someya (1989) databook: comparisons with assumed definitions", "",
            "The copies of the databook tables do not state the groove width, the supply "
            "pressure, the cavitation condition, nor (for the two-lobe tables) the lobe arc "
-           "and which clearance normalises S, K and B (README of `tests/data`). ROSS says, "
+           "and which clearance normalises S, K and B (README of `stabkit/validation/data`). ROSS says, "
            "second-hand, that the databook uses 10 deg grooves and eps on the assembled "
            "clearance. The comparisons below use those assumptions and are labelled "
            "**assumed definitions**: they are consistency checks, not validations.", ""]
@@ -562,7 +562,7 @@ def someya() -> tuple[list[str], dict]:
     path = DATA / "someya_1989_two_axial_groove.csv"
     out += ["#### Two-axial-groove bearing (assumed: 10 deg grooves at 0 and 180 deg, "
             "ambient supply, Swift-Stieber film, load between the grooves)", "",
-            f"Source: `tests/data/{path.name}`, databook pp. 14 (L/D = 0.5) and 17 "
+            f"Source: `stabkit/validation/data/{path.name}`, databook pp. 14 (L/D = 0.5) and 17 "
             f"(L/D = 1); default grid {grid_name(DEFAULT_GRID)}.", ""]
     body = []
     w = dict(eps=0.0, phi=0.0, K=0.0, B=0.0)
@@ -605,7 +605,7 @@ def someya() -> tuple[list[str], dict]:
     out += ["#### Two-lobe bearing (assumed: two 180 deg lobes, 10 deg grooves at the "
             "horizontal split, load on the lower lobe; S, K, B on the pad clearance Cp, eps "
             "on the assembled clearance Cb = (1 - mp) Cp)", "",
-            f"Source: `tests/data/{path.name}`, databook pp. 41 (L/D = 0.5, mp = 1/2) and 53 "
+            f"Source: `stabkit/validation/data/{path.name}`, databook pp. 41 (L/D = 0.5, mp = 1/2) and 53 "
             "(L/D = 1, mp = 2/3). eps goes above 1, so it cannot be e/Cp; with S on Cb the "
             "computed eps(S) is off by a factor of four, so S is taken on Cp. This "
             "normalisation was identified by this comparison, not read from the databook. "

@@ -1,7 +1,5 @@
-"""Oil-film Reynolds solver against published tables, closed forms and a second method."""
-
-import csv
-from pathlib import Path
+"""Oil-film Reynolds solver against closed forms and a second method (the published tables
+are cases of stabkit.validation, asserted by tests/test_validation.py)."""
 
 import numpy as np
 import pytest
@@ -11,71 +9,14 @@ from stabkit.film import FilmCoefficients
 from stabkit.film.short_bearing import short_bearing
 from stabkit.film.geometry import Groove, Lobe
 
-DATA = Path(__file__).resolve().parent / "data"
 MU, SPEED, D, C = 0.02, 100.0, 0.1, 100e-6          # Pa s, rad/s, m, m
 R = D / 2
 N = SPEED / (2 * np.pi)
 
 
-def rows(path, **match):
-    with open(path) as fh:
-        return [r for r in csv.DictReader(fh)
-                if all(float(r[k]) == v for k, v in match.items())]
-
-
 def load_frame(film: FilmCoefficients, W: float, load_angle: float):
     K, Cm = film.in_load_frame(load_angle)
     return K * C / W, Cm * C * SPEED / W
-
-
-# --------------------------------------------------------------------------- Raimondi-Boyd
-RB = DATA / "raimondi_boyd_1958.csv"
-
-
-@pytest.mark.parametrize("LD", [1.0, 0.5])
-def test_raimondi_boyd_full_bearing(LD):
-    """Raimondi and Boyd (1958), full journal bearing, as reprinted in Shigley and Hamrock
-    (tests/data/raimondi_boyd_1958.csv): S within 2 % (4 % at eps >= 0.97), attitude
-    within 1 deg, (r/c) f within 2 %, Q/(r c N L) within 1.5 %."""
-    L = LD * D
-    bearing = JournalBearing(BearingGeometry.plain(L, D, C, feed_at_max_film=True), Oil(MU))
-    for r in rows(RB, L_over_D=LD):
-        eps = float(r["eps"])
-        sol = bearing.solve((eps, 0.0), SPEED)
-        W = sol.load
-        S = MU * N * L * D * (R / C) ** 2 / W
-        assert S == pytest.approx(float(r["S"]), rel=0.04 if eps >= 0.97 else 0.02), eps
-        f = R / C * sol.friction_force / W
-        assert f == pytest.approx(float(r["r_over_c_f"]), rel=0.02), eps
-        if r["phi_deg"]:
-            assert np.degrees(sol.attitude_angle) == pytest.approx(float(r["phi_deg"]), abs=1.0)
-        if r["Q_over_rcNL"]:
-            Q = sol.inlet_flow / (R * C * N * L)
-            assert Q == pytest.approx(float(r["Q_over_rcNL"]), rel=0.015), eps
-
-
-# --------------------------------------------------------------------------- Lund-Thomsen
-LT = DATA / "lund_thomsen_1978_two_axial_groove.csv"
-
-
-@pytest.mark.parametrize("row", rows(LT), ids=lambda r: f"LD{r['L_over_D']}-S{r['S']}")
-def test_lund_thomsen_two_axial_groove(row):
-    """Lund and Thomsen (1978), two-axial-groove bearing (tests/data/README.md): eps within
-    0.01, attitude within 0.5 deg, coefficients within 6 % or 0.06."""
-    L = float(row["L_over_D"]) * D
-    bearing = JournalBearing(BearingGeometry.axial_groove(L, D, C), Oil(MU))
-    W = bearing.load_for_sommerfeld(float(row["S"]), SPEED)
-    eq = bearing.equilibrium((0.0, -W), SPEED)
-    assert eq.eccentricity_ratio == pytest.approx(float(row["eps"]), abs=0.01)
-    assert np.degrees(eq.attitude_angle) == pytest.approx(float(row["phi_deg"]), abs=0.5)
-    Kb, Cb = load_frame(FilmCoefficients(eq.K, eq.C, speed=SPEED), W, -np.pi / 2)
-    for name, value in zip(("Kxx", "Kxy", "Kyx", "Kyy"), Kb.ravel(), strict=True):
-        ref = float(row[name])
-        assert abs(value - ref) <= max(0.06, 0.06 * abs(ref)), name
-    for name, value in zip(("Bxx", "Bxy", "Byx", "Byy"), Cb.ravel(), strict=True):
-        if row[name]:
-            ref = float(row[name])
-            assert abs(value - ref) <= max(0.06, 0.06 * abs(ref)), name
 
 
 # --------------------------------------------------------------------------- closed forms
