@@ -3,9 +3,8 @@ stiffness and damping oil) side by side with stabkit's predictions.
 
 Used by ``scripts/make_validation.py``, which writes the section into docs/validation.md
 (``python scripts/make_validation.py``, or ``--only-table3`` to redo this section alone).
-Nothing here is tuned to the measurements: the prediction uses the bundled spindle's bearing,
-the masses of the paper and the squeeze-film damper of section 4.3; the fits of the section
-"The gap" are labelled as fits and are not fed back into the prediction.
+The model, its choices and the fits are :mod:`stabkit.examples.waumans2011`; this module
+computes the section's numbers with it and renders them.
 
 Seed: T. Waumans, J. Peirs, F. Al-Bender, D. Reynaerts, J. Micromech. Microeng. 21 (2011)
 104014 (seed document 002), sections 3.2, 4.1, 4.3, 4.4 and Table 3.
@@ -14,51 +13,19 @@ Seed: T. Waumans, J. Peirs, F. Al-Bender, D. Reynaerts, J. Micromech. Microeng. 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
 
-from stabkit.cli import bundled_example
-from stabkit.design import load_design
-from stabkit.fluids import SILICONE_GRADES, Gas, Oil
-from stabkit.rotor import RigidRotor, RigidRotorSystem, rigid_rotor_modes
-from stabkit.speed import SpeedDependentSystem
-from stabkit.stability import damping_ratio, threshold_speed
+from stabkit.examples.waumans2011 import (BUSH_MASS, C_GRID, DAMPER, HI_RPM, LO_RPM,
+                                          MASS_PER_BEARING, MINERAL_DENSITY, PAPER_C1CST,
+                                          PAPER_KII, POINTS, ROTOR_MASS, RPM, SPANS, SPEED_KII,
+                                          Row, Spindle, fit_damping, fit_stiffness, oil_label,
+                                          optimal_damping, stable_window, two_bearing)
+from stabkit.fluids import SILICONE_GRADES, Oil
+from stabkit.rotor import RigidRotor, rigid_rotor_modes
+from stabkit.stability import threshold_speed
 from stabkit.support import SqueezeFilmDamper
-
-RPM = np.pi / 30                 # rad/s per rpm
-LO_RPM, HI_RPM = 20_000.0, 600_000.0   # search range; Table 3's test range ends at 600 000
-POINTS = 16                      # log-spaced starting grid of each threshold search
-ROTOR_MASS = 6.67e-3             # section 4.1 [kg]
-MASS_PER_BEARING = ROTOR_MASS / 2
-BUSH_MASS = 0.74e-3              # Table 3 caption [kg]
-DAMPER = (3.8e-3, 4.3e-3, 100e-6)    # section 4.3: radius, length, radial clearance [m]
-MINERAL_DENSITY = 870.0          # assumed density of a mineral oil [kg/m^3]
-SPEED_KII = 150_000.0            # section 4.3: k_ii = 0.17 N/um at 150 000 rpm
-PAPER_KII = 0.17e6
-PAPER_C1CST = 0.78               # section 4.3: damper with 1 cSt oil [N s/m]
-SPANS = (12e-3, 7.5e-3)          # assumed bearing half-spans a for the conical-mode check [m]
-
-#: Table 3: (k_e [N/um], oil [cSt] or None, threshold [rpm] or None, whirl [Hz] or None);
-#: None for "no oil" and for "-" (no subsynchronous whirl up to 600 000 rpm).
-TABLE3 = [
-    (0.04, None, None, None), (0.04, 10, None, None), (0.04, 22, None, None),
-    (0.14, None, 120_540, 815), (0.14, 1, 136_320, 870), (0.14, 5.3, 145_200, 887),
-    (0.14, 22, None, None), (0.14, 32, 169_560, 1000),
-    (0.38, None, 138_000, 922), (0.38, 5.3, 144_300, 942), (0.38, 22, 150_000, 970),
-    (0.38, 32, 151_200, 990), (0.38, 150, 133_800, 927),
-]
-
-
-def silicone_density(cst: float) -> float:
-    """Density of a silicone oil of ``cst`` [cSt]: log-linear in viscosity between the grades
-    of :data:`stabkit.fluids.SILICONE_GRADES` [kg/m^3]."""
-    grades = np.array(sorted(SILICONE_GRADES))
-    rho = np.array([SILICONE_GRADES[g] for g in grades])
-    return float(np.interp(np.log(cst), np.log(grades), rho))
-
 
 def rpm(x: float) -> str:
     """120540.3 -> '120 540'."""
@@ -67,222 +34,6 @@ def rpm(x: float) -> str:
 
 def pct(pred: float, meas: float) -> str:
     return f"{100 * (pred - meas) / meas:+.1f}"
-
-
-def oil_label(cst) -> str:
-    return "no oil" if cst is None else f"{cst:g} cSt"
-
-
-@dataclass
-class Row:
-    k_e: float                 # [N/m]
-    cst: float | None
-    measured: float | None     # [rpm]
-    measured_hz: float | None
-    oil: Oil | None
-    c_e: float                 # finite-length Reynolds [N s/m] (air damper for no oil)
-    c_short: float             # short-damper closed form [N s/m]
-    prediction: object = None  # ThresholdSpeed
-
-    @property
-    def label(self) -> str:
-        return f"{self.k_e / 1e6:g} N/um with {oil_label(self.cst)}"
-
-
-class Spindle:
-    """The bundled spindle's bearing with the rotor, bush and damper of the paper."""
-
-    def __init__(self):
-        design = load_design(bundled_example("spindle"))
-        self.bearing = design.bearing
-        self.base = SpeedDependentSystem(self.bearing, MASS_PER_BEARING, BUSH_MASS, 0.14e6,
-                                         0.0, eccentricity=(0.0, 0.0))
-        ref = Oil.silicone(1)
-        sfd = SqueezeFilmDamper(*DAMPER, ref)
-        self.sfd_ref = sfd
-        self.per_mu = sfd.damping() / ref.viscosity            # [N s/m per Pa s]
-        self.per_mu_short = sfd.short_damping() / ref.viscosity
-        self.per_mu_exact = sfd.finite_damping() / ref.viscosity
-        self.air = Gas.air()
-        self.c_air = self.per_mu * self.air.viscosity
-
-    @property
-    def cache(self):
-        return self.base.cache
-
-    def system(self, k, c, bush=BUSH_MASS) -> SpeedDependentSystem:
-        if bush == BUSH_MASS:
-            return self.base.with_support(k, c)
-        return SpeedDependentSystem(self.bearing, MASS_PER_BEARING, bush, k, c,
-                                    eccentricity=(0.0, 0.0), cache=self.cache)
-
-    def rigid(self) -> SpeedDependentSystem:
-        return SpeedDependentSystem(self.bearing, MASS_PER_BEARING,
-                                    eccentricity=(0.0, 0.0), cache=self.cache)
-
-    @staticmethod
-    def growth(system, w: float) -> float:
-        """Largest real part of the poles at speed w [rad/s] (as threshold_speed uses)."""
-        return float(np.max(np.linalg.eigvals(np.asarray(system.at(w).model().A)).real))
-
-    @staticmethod
-    def threshold(system, hi_rpm: float = HI_RPM, points: int = POINTS):
-        return system.threshold((LO_RPM * RPM, hi_rpm * RPM), points=points)
-
-    def rows(self) -> list[Row]:
-        out = []
-        for k, cst, meas, hz in TABLE3:
-            if cst is None:
-                oil, mu = None, self.air.viscosity
-            else:
-                oil = Oil.from_kinematic(cst * 1e-6, silicone_density(cst), f"{cst:g} cSt")
-                mu = oil.viscosity
-            out.append(Row(k * 1e6, cst, meas, hz, oil, self.per_mu * mu,
-                           self.per_mu_short * mu))
-        return out
-
-
-# --------------------------------------------------------------------------- fits
-def _roots(f, grid) -> list[tuple[float, int]]:
-    """Roots of f on a grid of parameter values, by Brent's method in each sign change;
-    with the sign of f to the left (+1: f falls through zero)."""
-    vals = [f(x) for x in grid]
-    out = []
-    for a, b, fa, fb in zip(grid[:-1], grid[1:], vals[:-1], vals[1:], strict=True):
-        if fa == 0.0:
-            out.append((float(a), 1))
-        elif fa * fb < 0:
-            out.append((float(brentq(f, a, b, xtol=1e-12, rtol=1e-10)), 1 if fa > 0 else -1))
-    return out
-
-
-C_GRID = np.concatenate([[0.0], np.geomspace(1e-3, 3e4, 60)])
-WINDOW_SPEEDS = np.geomspace(LO_RPM, HI_RPM, 40) * RPM   # for "stable over the range"
-
-
-@dataclass
-class Window:
-    """Support damping for which the model is stable from 20 000 to 600 000 rpm."""
-    k_e: float
-    low: float            # [N s/m]
-    high: float           # [N s/m]
-    checked: bool         # threshold searches just inside both ends found no onset
-    nose: object          # ThresholdSpeed just below ``low``: the highest under-damped onset
-
-
-def stable_window(sp: Spindle, k: float) -> Window:
-    """Ends of the stable window in the support damping: roots (Brent) of the largest growth
-    rate over 40 log-spaced speeds of the range, started from the roots of the growth rate
-    at 600 000 rpm; each end checked by a threshold search on another speed grid (24)."""
-    def F(c):
-        s = sp.system(k, c)
-        return max(sp.growth(s, w) for w in WINDOW_SPEEDS)
-
-    def g(c):
-        return sp.growth(sp.system(k, c), HI_RPM * RPM)
-
-    at_top = _roots(g, C_GRID)
-    ends = []
-    for side, step in ((1, 1.25), (-1, 1 / 1.25)):
-        c = [x for x, s in at_top if s == side][0 if side > 0 else -1]
-        prev = c
-        for _ in range(60):
-            if F(c) < 0:
-                break
-            prev, c = c, c * step
-        a, b = sorted((prev, c))
-        ends.append(float(brentq(F, a, b, xtol=1e-12, rtol=1e-8)) if a != b else c)
-    low, high = ends
-    checked = all(sp.threshold(sp.system(k, c), points=24).stable_range
-                  for c in (low * 1.001, high * 0.999))
-    nose = sp.threshold(sp.system(k, low * (1 - 1e-4)))
-    return Window(k, low, high, checked, nose)
-
-
-@dataclass
-class DampingFit:
-    row: Row
-    roots: list          # (total support damping c_e + c_o, +1 under- / -1 over-damped)
-    checks: list         # ThresholdSpeed with each root
-
-    def valid(self) -> list[tuple[float, int, object]]:
-        """Roots whose onset is the measured threshold (not a later crossing)."""
-        m = self.row.measured
-        return [(c, s, ch) for (c, s), ch in zip(self.roots, self.checks, strict=True)
-                if not ch.stable_range and abs(ch.speed / RPM / m - 1) < 1e-4]
-
-    def under(self):
-        v = [x for x in self.valid() if x[1] > 0]
-        return v[0] if v else None
-
-    def over(self):
-        v = [x for x in self.valid() if x[1] < 0]
-        return v[0] if v else None
-
-
-def fit_damping(sp: Spindle, row: Row) -> DampingFit:
-    """Total support damping c_e + c_o at which the onset falls at the measured threshold:
-    roots (Brent) of the growth rate at that speed in the damping, each checked by a full
-    threshold search (the fitted onset must be the first one, not a later crossing)."""
-    w = row.measured * RPM
-
-    def g(c):
-        return sp.growth(sp.system(row.k_e, c), w)
-
-    roots = _roots(g, C_GRID)
-    return DampingFit(row, roots, [sp.threshold(sp.system(row.k_e, c)) for c, _ in roots])
-
-
-def fit_stiffness(sp: Spindle, row: Row) -> list[tuple[float, object]]:
-    """Factors f on the support stiffness (c_o = 0) at which the onset falls at the measured
-    threshold, checked by a full threshold search."""
-    w = row.measured * RPM
-
-    def g(f):
-        return sp.growth(sp.system(f * row.k_e, row.c_e), w)
-
-    out = []
-    for f, _ in _roots(g, np.geomspace(0.25, 20, 40)):
-        ch = sp.threshold(sp.system(f * row.k_e, row.c_e))
-        if not ch.stable_range and abs(ch.speed / RPM / row.measured - 1) < 1e-4:
-            out.append((f, ch))
-    return out
-
-
-def optimal_damping(sp: Spindle, k_e: float, speed_rpm: float) -> tuple[float, float]:
-    """Support damping that maximises the least-stable damping ratio at one speed:
-    (c_opt [N s/m], zeta there)."""
-    w = speed_rpm * RPM
-
-    def zeta(logc):
-        A = np.asarray(sp.system(k_e, 10 ** logc).at(w).model().A)
-        return float(damping_ratio(np.linalg.eigvals(A)).min())
-
-    grid = np.linspace(-2, 4, 61)
-    z = [zeta(x) for x in grid]
-    i = int(np.argmax(z))
-    res = minimize_scalar(lambda x: -zeta(x), bounds=(grid[max(i - 1, 0)],
-                                                       grid[min(i + 1, 60)]),
-                          method="bounded", options={"xatol": 1e-6})
-    return float(10 ** res.x), float(-res.fun)
-
-
-# --------------------------------------------------------------------------- rotor
-class _AtSpeed:
-    def __init__(self, system: RigidRotorSystem, w: float):
-        self.system, self.w = system, w
-
-    def model(self):
-        return self.system.model(self.w)
-
-
-def two_bearing(sp: Spindle, rotor: RigidRotor, k, c):
-    """speed -> object with .model(): the rigid rotor on two identical films and supports."""
-    def at(w):
-        film, model = sp.base.film(w)
-        return _AtSpeed(RigidRotorSystem(rotor, (film, film), BUSH_MASS, k, c,
-                                         film_models=(model, model)), w)
-    return at
 
 
 # --------------------------------------------------------------------------- figure
