@@ -1,14 +1,20 @@
 """Writing the generated documentation pages and their figures, for the scripts that
 produce them (scripts/make_*.py): each file is written beside its final place and renamed
-into it, so that an interrupted run leaves the previous version.
+into it, so that an interrupted run leaves the previous version. The validation pages are
+stored as blocks in stabkit/validation/results.json and written from it (store_page).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from stabkit import files
+from stabkit import files, validation
 from stabkit.files import write_text
+from stabkit.validation import results
+from stabkit.validation.render import markdown as md
+from stabkit.validation.render import render_page
+
+__all__ = ["DOCS", "md", "save_figure", "store_page", "write_page"]
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
@@ -41,3 +47,16 @@ def save_figure(fig, path: Path) -> str:
         plt.close(fig)
     print(f"wrote {_shown(path)}")
     return path.resolve().relative_to(DOCS).as_posix()
+
+
+def store_page(name: str, blocks: list[dict]) -> Path:
+    """Store the blocks of the validation page ``docs/<name>`` in the results file, with
+    the current values of the cases its tables show, and write the page rendered from the
+    file; returns its path."""
+    prefixes = tuple(b["cases"] for b in blocks if "cases" in b)
+    data = results.load()
+    data["cases"].update(results.compute_cases(
+        [c for c in validation.cases() if c.id.startswith(prefixes)] if prefixes else []))
+    data["pages"][name] = blocks
+    results.save(data)
+    return write_page(DOCS / name, render_page(blocks, data))

@@ -17,7 +17,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 SCRIPTS = ["make_design_reference.py", "make_validation.py", "make_film_validation.py",
-           "make_gas_validation.py", "make_support_design.py"]
+           "make_gas_validation.py", "make_support_design.py", "make_validation_results.py"]
 
 
 def main() -> None:

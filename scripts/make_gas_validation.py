@@ -35,7 +35,7 @@ from threadpoolctl import threadpool_limits  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from docs_output import save_figure, write_page  # noqa: E402
+from docs_output import md, save_figure, store_page  # noqa: E402
 
 from stabkit.bearing import DEFAULT_GRID, JournalBearing  # noqa: E402
 from stabkit.errors import ConvergenceError  # noqa: E402
@@ -45,6 +45,7 @@ from stabkit.film.compressible import GasFilmProblem, _GasState  # noqa: E402
 from stabkit.film.geometry import BearingGeometry, Lobe  # noqa: E402
 from stabkit.film.impedance import fit_impedance  # noqa: E402
 from stabkit.film.incompressible import ReynoldsProblem, coefficients_at  # noqa: E402
+from stabkit.examples import waumans2011  # noqa: E402
 from stabkit.fluids import Gas  # noqa: E402
 from stabkit.models import RotorBearingSystem  # noqa: E402
 from stabkit.stability import modal_analysis, whirl_consistent_mode  # noqa: E402
@@ -53,29 +54,24 @@ DOCS = ROOT / "docs"
 OUT = DOCS / "validation-gas.md"
 FIGS = DOCS / "figures" / "gas"
 
-# The seed's bearing (Waumans et al. 2011, Table 2, design values)
-R = 3e-3            # journal radius r [m]
-L = 6e-3            # bearing length [m]
-C = 10e-6           # radial clearance [m]
-AW = 5e-6           # wave amplitude a_w [m]
-WAVES = 3           # section angle 120 deg
-GROOVE = np.radians(36.0)
-PA = 101325.0       # ambient pressure [Pa]
+# The seed's bearing (Waumans et al. 2011, Table 2, design values; stabkit.examples.waumans2011)
+R = waumans2011.WAVE["diameter"] / 2        # journal radius r [m]
+L = waumans2011.WAVE["length"]              # bearing length [m]
+C = waumans2011.WAVE["clearance"]           # radial clearance [m]
+AW = waumans2011.WAVE["amplitude"]          # wave amplitude a_w [m]
+WAVES = waumans2011.WAVE["waves"]           # section angle 120 deg
+GROOVE = waumans2011.WAVE["groove_width"]   # [rad]
+PA = waumans2011.AMBIENT_PRESSURE           # ambient pressure [Pa]
 AIR = Gas.air()     # 20 C
 MU = AIR.viscosity
-ROTOR = 3.335e-3    # rotor mass per bearing: half of the seed's 6.67 g rotor [kg]
+ROTOR = waumans2011.MASS_PER_BEARING        # half of the seed's 6.67 g rotor [kg]
 GRAVITY = 9.81
 
-# The paper's predictions (section 3.2 and 4.3)
-PAPER_KII_500 = 0.472e6     # N/m at 500 000 rpm, nu = omega/2
-PAPER_KIJ_500 = 0.077e6
-PAPER_KII_150 = 0.17e6      # N/m at 150 000 rpm
-# The paper's Table 3: (support stiffness [N/um], oil, threshold [rpm], whirl [Hz])
-PAPER_TABLE3 = [(0.14, "no oil", 120540, 815), (0.14, "1 cSt", 136320, 870),
-                (0.14, "5.3 cSt", 145200, 887), (0.14, "32 cSt", 169560, 1000),
-                (0.38, "no oil", 138000, 922), (0.38, "5.3 cSt", 144300, 942),
-                (0.38, "22 cSt", 150000, 970), (0.38, "32 cSt", 151200, 990),
-                (0.38, "150 cSt", 133800, 927)]
+# The paper's predictions (section 3.2 and 4.3) and its Table 3 rows with whirl
+PAPER_KII_500, PAPER_KIJ_500 = waumans2011.PAPER_K500
+PAPER_KII_150 = waumans2011.PAPER_KII
+PAPER_TABLE3 = [(k, waumans2011.oil_label(cst), n, f) for k, cst, n, f in waumans2011.TABLE3
+                if n is not None]
 
 STUDY_GRIDS = [(36, 6), (72, 12), (144, 24), (288, 48)]
 GRIDS = STUDY_GRIDS + ([tuple(DEFAULT_GRID)] if tuple(DEFAULT_GRID) not in STUDY_GRIDS
@@ -136,8 +132,7 @@ def sci(x: float) -> str:
 
 def wave(groove_position: float = CHOSEN, clearance: float = C) -> BearingGeometry:
     """The seed's wave bearing (Table 2) with its grooves at ``groove_position``."""
-    return BearingGeometry.wave(L, 2 * R, clearance, AW, waves=WAVES, groove_width=GROOVE,
-                                groove_position=groove_position)
+    return waumans2011.wave_geometry(groove_position, clearance)
 
 
 def wave_without_grooves() -> BearingGeometry:
@@ -990,8 +985,10 @@ def threshold(parts_cross: float) -> tuple[list[str], dict]:
 
 def main() -> None:
     t0 = time.perf_counter()
-    doc = ["# Validation of the gas-film solver", "",
-           "Written by `python scripts/make_gas_validation.py`; every number below is "
+    blocks = [md([
+           "# Validation of the gas-film solver", "",
+           "Written by `python scripts/make_gas_validation.py` from "
+           "`stabkit/validation/results.json`; every number below is "
            "computed by that script from stabkit, except the seed paper's values (Waumans "
            "et al., J. Micromech. Microeng. 21 (2011) 104014: Table 2, sections 3.2 and "
            "4.3, Table 3), which it quotes. The journal turns from +x towards +y; the film "
@@ -1001,7 +998,7 @@ def main() -> None:
            f"the default grid of `JournalBearing` is {grid_name(DEFAULT_GRID)}. The "
            "isothermal compressible Reynolds equation and its perturbation are in "
            "`stabkit/film/compressible.py`, the first-order theory in "
-           "[gas-first-order.md](gas-first-order.md).", ""]
+           "[gas-first-order.md](gas-first-order.md).", ""])]
     parts = {}
     for key, fn in (("theory", first_order), ("small", small_lambda),
                     ("fd", perturbation_vs_fd), ("readings", seed_readings),
@@ -1014,9 +1011,14 @@ def main() -> None:
         result = fn()
         lines, res = (result, None) if key == "figures" else result
         parts[key] = res
-        doc += lines
+        blocks.append(md(lines))
+        if key == "readings":
+            blocks += [md(["The paper's values of section 3.2 and 4.3 against the chosen "
+                           "reading on the default grid, cases `waumans2011/wave_bearing/...` "
+                           "of `stabkit.validation`:", ""]),
+                       {"cases": "waumans2011/wave_bearing/"}]
         print(f"  section {key}: {time.perf_counter() - t:.1f} s")
-    write_page(OUT, "\n".join(doc) + "\n")
+    store_page(OUT.name, blocks)
     print(f"total {time.perf_counter() - t0:.1f} s")
 
 

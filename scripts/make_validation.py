@@ -4,9 +4,11 @@ Run:  python scripts/make_validation.py                 (every section, about 3 
       python scripts/make_validation.py --only-table3   (rewrite the seed's Table 3 section
                                                          of docs/validation.md alone)
 
-Every number in docs/validation.md comes from this script; rerun it after a change to the
-models or the maps. The Table 3 section (seed 002: threshold speeds against support
-stiffness and oil) is computed by scripts/table3.py.
+The page is written from stabkit/validation/results.json: its case tables and the studies
+this script computes and stores there; rerun it after a change to the models or the maps.
+The Table 3 section (seed 002: threshold speeds against support stiffness and oil) is
+computed with stabkit.examples.waumans2011 and rendered by
+stabkit/validation/studies/table3.py.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from docs_output import save_figure, write_page  # noqa: E402
+from docs_output import md, save_figure, store_page  # noqa: E402
 from helpers import hand_assembled_eigenvalues, match  # noqa: E402
 
 from stabkit import (DimensionlessGroups, RotorBearingSystem,  # noqa: E402
@@ -37,6 +39,7 @@ from stabkit.design import load_design  # noqa: E402
 from stabkit.maps import iso_damping_map  # noqa: E402
 from stabkit.rules import check_design  # noqa: E402
 from stabkit.stability import damping_ratio  # noqa: E402
+from stabkit.validation import results  # noqa: E402
 
 DOCS = ROOT / "docs"
 FIGS = DOCS / "figures"
@@ -163,46 +166,56 @@ def figure4() -> list[str]:
             "![Spindle map](figures/spindle_map.png)"]
 
 
-TABLE3_HEADING = "## The seed's Table 3"
-FOOTER = "_Generated in"
+PAGE = "validation.md"
 
 
-def table3() -> list[str]:
-    """The seed's Table 3 against stabkit's predictions (scripts/table3.py)."""
-    from table3 import section
+def table3() -> list[dict]:
+    """The seed's Table 3 against stabkit's predictions (stabkit/validation/studies/table3.py),
+    then the seed's values as validation cases (its wave-bearing stiffness is on the gas
+    page)."""
+    from stabkit.validation.studies.table3 import section
 
-    return section(FIGS, save_figure)
+    return [md(section(FIGS, save_figure)),
+            md(["### The seed's values as validation cases", "",
+                "The cases `waumans2011/...` of `stabkit.validation` (model: "
+                "`stabkit.examples.waumans2011`), asserted by `tests/test_validation.py` at "
+                "the tolerance the printed values support; most are known misses, for the "
+                "reasons above.", ""]),
+            {"cases": "waumans2011/table3/"},
+            md(["The rotor and the damper of the model against the paper:", ""]),
+            {"cases": "waumans2011/rotor/"}, {"cases": "waumans2011/damper/"}]
 
 
-def lobed_rotor() -> list[str]:
+def lobed_rotor() -> list[dict]:
     """The lobed-bearing rotor of Viana et al. (2022): orbits and full spectra
-    (scripts/lobed.py)."""
-    from lobed import section
+    (stabkit/validation/studies/lobed.py)."""
+    from stabkit.validation.studies.lobed import section
 
-    return section(FIGS, save_figure)
+    return [md(section(FIGS, save_figure))]
 
 
-def fe_rotor() -> list[str]:
-    """The FE rotor against textbook examples and closed forms (scripts/fe_validation.py)."""
-    from fe_validation import section
+def fe_rotor() -> list[dict]:
+    """The FE rotor against textbook examples and closed forms (stabkit/validation/studies/fe_rotor.py)."""
+    from stabkit.validation.studies.fe_rotor import section
 
     return section()
 
 
-def only(heading: str, build, before: str = FOOTER) -> None:
-    """Replace one section of the existing docs/validation.md (or insert it before the
-    section headed ``before``, the footer by default)."""
-    lines = (DOCS / "validation.md").read_text().split("\n")
-    start = next((i for i, x in enumerate(lines) if x.startswith(heading)), None)
-    foot = next((i for i, x in enumerate(lines) if x.startswith(before)), len(lines))
-    part = build()
-    if start is None:
-        lines[foot:foot] = part
-    else:
-        end = next((i for i in range(start + 1, len(lines))
-                    if lines[i].startswith("## ") or lines[i].startswith(FOOTER)), len(lines))
-        lines[start:end] = part
-    write_page(DOCS / "validation.md", "\n".join(lines))
+SECTIONS = {"table3": table3, "fe": fe_rotor, "lobed": lobed_rotor}
+
+
+def tagged(name: str, blocks: list[dict]) -> list[dict]:
+    """``blocks`` marked as the section ``name`` of the page (for ``--only-<name>``)."""
+    return [dict(b, section=name) for b in blocks]
+
+
+def only(name: str) -> None:
+    """Recompute one section of the stored page (Table 3, the FE rotor or the lobed rotor)
+    and write the page again."""
+    blocks = results.load()["pages"][PAGE]
+    at = [i for i, b in enumerate(blocks) if b.get("section") == name]
+    blocks[at[0]:at[-1] + 1] = tagged(name, SECTIONS[name]())
+    store_page(PAGE, blocks)
 
 
 def main() -> None:
@@ -210,9 +223,10 @@ def main() -> None:
     parts = [
         "# Validation",
         "",
-        "Written by `python scripts/make_validation.py`; every number below is computed by "
-        "that script. The tests in `tests/` check the same comparisons with tolerances "
-        "taken from the references. The film solvers have pages of their own: the oil film "
+        "Written by `python scripts/make_validation.py` from "
+        "`stabkit/validation/results.json`: the tables of cases are the validation cases of "
+        "`stabkit.validation` (asserted by `tests/test_validation.py` at the tolerances of "
+        "their sources), the other numbers the studies that script computes. The film solvers have pages of their own: the oil film "
         "in [validation-film.md](validation-film.md), the gas film (with the seed's wave "
         "bearing: its geometry reading, coefficients and grid convergence) in "
         "[validation-gas.md](validation-gas.md).",
@@ -267,24 +281,17 @@ def main() -> None:
         "",
     ]
     print(f"sections before Table 3: {time.perf_counter() - t0:.1f} s", flush=True)
-    parts += table3()
-    parts += fe_rotor()
-    parts += lobed_rotor()
-    parts += [f"{FOOTER} {time.perf_counter() - t0:.0f} s._", ""]
-    write_page(DOCS / "validation.md", "\n".join(parts))
+    blocks = [md(parts)]
+    for name, build in SECTIONS.items():
+        blocks += tagged(name, build())
+    blocks.append(md([f"_Generated in {time.perf_counter() - t0:.0f} s._", ""]))
+    store_page(PAGE, blocks)
     print(f"total {time.perf_counter() - t0:.1f} s")
 
 
 if __name__ == "__main__":
-    from fe_validation import HEADING as FE_HEADING
-    from lobed import HEADING as LOBED_HEADING
-
-    if sys.argv[1:] == ["--only-table3"]:
-        only(TABLE3_HEADING, table3)
-    elif sys.argv[1:] == ["--only-fe"]:
-        only(FE_HEADING, fe_rotor, before=LOBED_HEADING)
-    elif sys.argv[1:] == ["--only-lobed"]:
-        only(LOBED_HEADING, lobed_rotor)
+    if len(sys.argv) == 2 and sys.argv[1].removeprefix("--only-") in SECTIONS:
+        only(sys.argv[1].removeprefix("--only-"))
     elif sys.argv[1:]:
         sys.exit("usage: python scripts/make_validation.py [--only-table3 | --only-fe | "
                  "--only-lobed]")

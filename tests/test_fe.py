@@ -1,10 +1,9 @@
 """FE rotor: element matrices, textbook examples, closed forms, mesh convergence, models.
 
 Sources, one per test (see each docstring):
-* Friswell et al., Dynamics of Rotating Machines (2010), Examples 5.9.1, 5.9.5, 5.9.9, with
-  the natural frequencies of ROSS's test suite for them (petrobras/ross,
-  ross/tests/test_examples.py; 6 Timoshenko elements, the book's data), since the book's
-  own tables were not at hand;
+* Friswell et al., Dynamics of Rotating Machines (2010), Examples 5.9.1, 5.9.5, 5.9.9: their
+  frequencies are the cases friswell2010/... of stabkit.validation (tests/test_validation.py);
+  here the whirl directions;
 * closed forms: Euler-Bernoulli pinned-pinned and free-free beams (Blevins, Formulas for
   Natural Frequency and Mode Shape, 1979, table 8-1); the simply supported Timoshenko beam,
   spinning or not (the frequency equation of the Timoshenko equations for sin/cos modes, as
@@ -35,6 +34,7 @@ from stabkit.fe import (
     fe_rotor_model,
 )
 from stabkit.rotor import RigidRotor, two_bearing_model
+from stabkit.validation.fe import example
 
 MAT = Material(2.0e11, 7800.0, poisson_ratio=0.3)
 RPM = np.pi / 30
@@ -118,55 +118,12 @@ def test_cowper_shear_coefficient():
 
 # --- textbook rotors --------------------------------------------------------------------
 
-def friswell_two_disks(bearing_damping=0.0):
-    """Friswell et al. (2010) Example 5.9.1: 1.5 m x 50 mm steel shaft, 6 elements, disks
-    280 and 350 mm x 70 mm (bore 50 mm) at 0.5 and 1 m, bearings 1 MN/m at the ends."""
-    disks = [Disk.from_geometry(2, 0.28, 0.07, 0.05), Disk.from_geometry(4, 0.35, 0.07, 0.05)]
-    bearings = [LinearBearing(j, 1e6, bearing_damping) for j in (0, 6)]
-    return FERotor.uniform(1.5, 0.05, 6, disks=disks), bearings
-
-
-@pytest.mark.parametrize("rpm, expected", [
-    (0, [86.66, 86.66, 274.31, 274.31, 716.78, 716.78]),
-    (4000, [85.39, 87.80, 251.78, 294.71, 600.18, 827.08]),
-])
-def test_friswell_example_5_9_1(rpm, expected):
-    """Natural frequencies [rad/s] of Example 5.9.1 (values of ross/tests/test_examples.py,
-    rounded to 0.01 rad/s, hence rtol 1e-4)."""
-    rotor, bearings = friswell_two_disks()
-    modes = rotor.modes(rpm * RPM, bearings)
-    np.testing.assert_allclose(frequencies(modes)[:6], expected, rtol=1e-4)
-    if rpm:
-        assert [m.mode.whirl for m in modes.modes[:6]] == ["backward", "forward"] * 3
-
-
-@pytest.mark.parametrize("rpm, expected", [
-    (0, [90.14, 90.14, 630.73, 630.73, 830.43, 830.43]),
-    (4000, [76.19, 103.91, 565.99, 634.23, 647.75, 1174.2]),
-])
-def test_friswell_example_5_9_9_overhung_rotor(rpm, expected):
-    """Example 5.9.9: the same shaft, a 350 mm disk at its end (node 6), bearings 10 MN/m at
-    0 and 1 m (nodes 0 and 4); strong gyroscopic splitting."""
-    rotor = FERotor.uniform(1.5, 0.05, 6, disks=[Disk.from_geometry(6, 0.35, 0.07, 0.05)])
-    bearings = [LinearBearing(0, 10e6), LinearBearing(4, 10e6)]
-    np.testing.assert_allclose(frequencies(rotor.modes(rpm * RPM, bearings))[:6], expected,
-                               rtol=1e-4)
-
-
-@pytest.mark.parametrize("rpm, wn, wd", [
-    (0, [13.91, 13.91, 48.18, 48.18, 137.06, 137.06],
-     [13.89, 13.89, 46.54, 46.54, 103.22, 103.22]),
-    (4000, [13.70, 14.09, 43.61, 52.18, 122.37, 149.81],
-     [13.68, 14.07, 41.98, 50.65, 104.25, 105.66]),
-])
-def test_friswell_example_5_9_5_damped_bearings(rpm, wn, wd):
-    """Example 5.9.5: Example 5.9.1 with 3 kN s/m bearing damping; natural and damped
-    frequencies [Hz] to 0.01 Hz."""
-    rotor, bearings = friswell_two_disks(3e3)
-    modes = rotor.modes(rpm * RPM, bearings).modes[:6]
-    np.testing.assert_allclose([m.mode.natural_freq / (2 * np.pi) for m in modes], wn,
-                               rtol=5e-4)
-    np.testing.assert_allclose([m.frequency for m in modes], wd, rtol=5e-4)
+def test_friswell_example_5_9_1_whirl_directions():
+    """Example 5.9.1 at 4000 rpm: the first six modes alternate backward and forward whirl
+    (their frequencies are the cases friswell2010/... of stabkit.validation)."""
+    rotor, bearings = example("5.9.1")
+    modes = rotor.modes(4000 * RPM, bearings)
+    assert [m.mode.whirl for m in modes.modes[:6]] == ["backward", "forward"] * 3
 
 
 # --- closed forms and mesh convergence ----------------------------------------------------
@@ -484,7 +441,7 @@ def test_paper_rotor_first_critical_speed_is_of_the_order_of_37_hz():
 
 
 def test_campbell_forward_rises_backward_falls():
-    rotor, bearings = friswell_two_disks()
+    rotor, bearings = example("5.9.1")
     c = rotor.campbell(np.linspace(0, 4000 * RPM, 5), bearings, count=4)
     f = c.frequencies
     assert f.shape == (5, 4)
@@ -497,7 +454,7 @@ def test_campbell_forward_rises_backward_falls():
 
 
 def test_modes_plot_and_dict():
-    rotor, bearings = friswell_two_disks()
+    rotor, bearings = example("5.9.1")
     modes = rotor.modes(4000 * RPM, bearings)
     m = modes.modes[0]
     assert m.shape.shape == (7, 4)

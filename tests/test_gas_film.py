@@ -60,17 +60,14 @@ def seed_coefficients(rpm):
     return Z.real, Z.imag / (0.5 * w)
 
 
-def test_seed_wave_bearing_coefficients():
-    """Waumans et al. (2011), section 3.2: k_ii = 0.472 N/um and k_ij = 0.077 N/um at
-    500 000 rpm and half-synchronous whirl (within 3 % and 5 %); section 4.3: k_ii = 0.17
-    N/um at 150 000 rpm (within 5 %). The centred three-wave film is isotropic."""
-    K, Cm = seed_coefficients(500000)
-    assert K[0, 0] == pytest.approx(K[1, 1], rel=1e-9)
-    assert K[0, 1] == pytest.approx(-K[1, 0], rel=1e-9)
-    assert K[0, 0] == pytest.approx(0.472e6, rel=0.03)
-    assert K[0, 1] == pytest.approx(0.077e6, rel=0.05)
-    K150, _ = seed_coefficients(150000)
-    assert K150[0, 0] == pytest.approx(0.17e6, rel=0.05)
+def test_seed_wave_bearing_is_isotropic_when_centred():
+    """The centred three-wave film of Waumans et al. (2011) is isotropic (its k_ii and k_ij
+    against the paper's are the cases waumans2011/wave_bearing/... of stabkit.validation)."""
+    for rpm in (500000, 150000):
+        K, Cm = seed_coefficients(rpm)
+        assert K[0, 0] == pytest.approx(K[1, 1], rel=1e-9)
+        assert K[0, 1] == pytest.approx(-K[1, 0], rel=1e-9)
+        assert Cm[0, 0] == pytest.approx(Cm[1, 1], rel=1e-9)
 
 
 def test_bad_gas_inputs():

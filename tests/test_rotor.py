@@ -142,11 +142,12 @@ def test_block_signals_and_force_lever():
     np.testing.assert_allclose(block.C[0, :4], [1.0, 0.0, 0.0, -0.2])
 
 
-def test_spindle_cylinder_matches_seed_paper():
-    # Waumans et al. (2011) section 4.1: m = 6.67 g; section 4.5: I_p = 30.00 g mm^2
+def test_spindle_cylinder():
+    """The uniform cylinder of the seed's spindle (its mass and polar inertia against the
+    paper's are the cases waumans2011/rotor/... of stabkit.validation)."""
     rotor = RigidRotor.cylinder(6e-3, 30e-3, density=7850)
-    assert rotor.mass == pytest.approx(6.67e-3, rel=3e-3)
-    assert rotor.polar_inertia == pytest.approx(30.00e-9, rel=5e-3)
+    assert rotor.mass == pytest.approx(7850 * np.pi * 3e-3**2 * 30e-3, rel=1e-12)
+    assert rotor.polar_inertia == pytest.approx(rotor.mass * 3e-3**2 / 2, rel=1e-12)
     assert rotor.diametral_inertia == pytest.approx(rotor.mass * (3 * 3e-3**2 + 0.03**2) / 12)
     assert rotor.bearing_positions == (-15e-3, 15e-3)
     assert rotor.cylindrical_mass == pytest.approx(rotor.mass / 2)

@@ -6,8 +6,8 @@ threshold speeds and whirl frequencies.
 The model predicts the onset of instability for each row of Table 3 with no O-ring
 damping (the paper calls it unknown); :func:`fit_damping`, :func:`fit_stiffness` and
 :func:`stable_window` are FITS to the measurements, labelled as such and never fed back into
-the prediction. ``scripts/table3.py`` renders the comparison into docs/validation.md and
-``stabkit.validation.waumans`` holds the Table 3 cases.
+the prediction. ``stabkit.validation.studies.table3`` renders the comparison into
+docs/validation.md and ``stabkit.validation.waumans`` holds the Table 3 cases.
 
 Choices the paper leaves open (all made here, in this module only)
 ------------------------------------------------------------------
@@ -53,7 +53,8 @@ from ..stability import damping_ratio
 from ..support import SqueezeFilmDamper
 
 __all__ = ["AMBIENT_PRESSURE", "BUSH_MASS", "C_GRID", "DAMPER", "HI_RPM", "LO_RPM",
-           "MASS_PER_BEARING", "MINERAL_DENSITY", "PAPER_C1CST", "PAPER_KII", "POINTS",
+           "MASS_PER_BEARING", "MINERAL_DENSITY", "PAPER_C1CST", "PAPER_K500", "PAPER_KII",
+           "POINTS",
            "ROTOR_MASS", "RPM", "SPANS", "SPEED_KII", "TABLE3", "WAVE", "AtSpeed",
            "DampingFit", "Row", "Spindle", "Window", "bearing", "fit_damping",
            "fit_stiffness", "oil_label", "optimal_damping", "roots_in_grid",
@@ -69,6 +70,7 @@ DAMPER = (3.8e-3, 4.3e-3, 100e-6)    # section 4.3: radius, length, radial clear
 MINERAL_DENSITY = 870.0          # assumed density of a mineral oil [kg/m^3]
 SPEED_KII = 150_000.0            # section 4.3: k_ii = 0.17 N/um at 150 000 rpm
 PAPER_KII = 0.17e6
+PAPER_K500 = (0.472e6, 0.077e6)  # section 3.2: k_ii, k_ij at 500 000 rpm, nu = omega/2 [N/m]
 PAPER_C1CST = 0.78               # section 4.3: damper with 1 cSt oil [N s/m]
 SPANS = (12e-3, 7.5e-3)          # assumed bearing half-spans a for the conical-mode check [m]
 AMBIENT_PRESSURE = 101325.0      # [Pa]

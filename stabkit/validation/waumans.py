@@ -17,10 +17,11 @@ import numpy as np
 
 from ..examples import waumans2011 as w
 from ..fluids import Oil
+from ..rotor import RigidRotor
 from ..support import SqueezeFilmDamper
 from .case import Case
 
-__all__ = ["COMPUTATIONS", "SOURCE", "cases", "damper", "table3_row", "wave_bearing"]
+__all__ = ["COMPUTATIONS", "SOURCE", "cases", "damper", "rotor", "table3_row", "wave_bearing"]
 
 SOURCE = ("T. Waumans, J. Peirs, F. Al-Bender, D. Reynaerts, \"Aerodynamic journal bearing "
           "with a flexible, damped support operating at 7.2 million DN\", J. Micromech. "
@@ -76,8 +77,16 @@ def damper(cst: float) -> dict:
     return {"damping": float(sfd.damping()), "short_damping": float(sfd.short_damping())}
 
 
+@cache
+def rotor(density: float) -> dict:
+    """Mass [g] and polar inertia [g mm^2] of the rotor as a uniform 6 mm x 30 mm cylinder of
+    ``density`` [kg/m^3]."""
+    r = RigidRotor.cylinder(6e-3, 30e-3, density=density)
+    return {"mass": float(r.mass * 1e3), "polar_inertia": float(r.polar_inertia * 1e9)}
+
+
 COMPUTATIONS = {"waumans_table3": table3_row, "waumans_wave_bearing": wave_bearing,
-                "waumans_damper": damper}
+                "waumans_damper": damper, "waumans_rotor": rotor}
 
 
 def _table3_cases() -> list[Case]:
@@ -128,11 +137,12 @@ def _bearing_cases() -> list[Case]:
     default_grid = ("stabkit's default grid is 0.32 % above its grid-converged k_ii "
                     "(docs/validation-gas.md, 4.3); the converged value differs from the "
                     "paper's by -0.1 %, within the printed digits")
-    specs = (("section 3.2", 500_000.0, "k_ii", 0.472, 0.0005, default_grid),
-             ("section 3.2", 500_000.0, "k_ij", 0.077, 0.0005, None),
-             ("section 4.3", 150_000.0, "k_ii", 0.17, 0.005, None))
+    (kii, kij), kii150 = (k / 1e6 for k in w.PAPER_K500), w.PAPER_KII / 1e6
+    specs = (("section 3.2", 500_000.0, "k_ii", kii, 0.0005, default_grid),
+             ("section 3.2", 500_000.0, "k_ij", kij, 0.0005, None),
+             ("section 4.3", 150_000.0, "k_ii", kii150, 0.005, None))
     out = [Case(f"waumans2011/wave_bearing/{int(rpm)}rpm/{key}", SOURCE, where,
-                f"centred journal, {rpm:,.0f} rpm, whirl at half speed".replace(",", " "),
+                f"centred journal, {rpm / 1e3:g} 000 rpm, whirl at half speed",
                 f"{key} [N/um]", {"speed_rpm": rpm}, ref, half_unit / ref, "relative",
                 f"printed as {ref:g}: half a unit of the last digit", "waumans_wave_bearing",
                 key, miss) for where, rpm, key, ref, half_unit, miss in specs]
@@ -149,6 +159,21 @@ def _bearing_cases() -> list[Case]:
     return out
 
 
+def _rotor_cases() -> list[Case]:
+    cylinder = ("the rotor (with its turbine) is not a uniform cylinder, whose shape the "
+                "paper does not give: the 6 mm x 30 mm steel cylinder of 7850 kg/m^3 is "
+                "0.2 % light and its polar inertia 0.1 % low; the model uses the paper's "
+                "6.67 g")
+    return [Case(f"waumans2011/rotor/{key}", SOURCE, where, "6 mm x 30 mm, 7850 kg/m^3",
+                 quantity, {"density": 7850.0}, ref, unit / 2 / ref, "relative",
+                 f"printed as {ref:.{digits}f}: half a unit of the last digit",
+                 "waumans_rotor", key, cylinder, fast=True)
+            for key, where, quantity, ref, unit, digits in (
+                ("mass", "section 4.1", "rotor mass [g]", 6.67, 0.01, 2),
+                ("polar_inertia", "section 4.5", "polar moment of inertia [g mm^2]", 30.00,
+                 0.01, 2))]
+
+
 def cases() -> list[Case]:
-    """The seed paper's cases: wave bearing, damper, Table 3 row by row."""
-    return _bearing_cases() + _table3_cases()
+    """The seed paper's cases: rotor, wave bearing, damper, Table 3 row by row."""
+    return _rotor_cases() + _bearing_cases() + _table3_cases()

@@ -1,7 +1,7 @@
 """The seed's Table 3 (threshold speed and whirl frequency of the spindle against support
 stiffness and damping oil) side by side with stabkit's predictions.
 
-Used by ``scripts/make_validation.py``, which writes the section into docs/validation.md
+Run by ``scripts/make_validation.py``, which writes the section into docs/validation.md
 (``python scripts/make_validation.py``, or ``--only-table3`` to redo this section alone).
 The model, its choices and the fits are :mod:`stabkit.examples.waumans2011`; this module
 computes the section's numbers with it and renders them.
@@ -17,15 +17,15 @@ from pathlib import Path
 
 import numpy as np
 
-from stabkit.examples.waumans2011 import (BUSH_MASS, C_GRID, DAMPER, HI_RPM, LO_RPM,
+from ...examples.waumans2011 import (BUSH_MASS, C_GRID, DAMPER, HI_RPM, LO_RPM,
                                           MASS_PER_BEARING, MINERAL_DENSITY, PAPER_C1CST,
                                           PAPER_KII, POINTS, ROTOR_MASS, RPM, SPANS, SPEED_KII,
                                           Row, Spindle, fit_damping, fit_stiffness, oil_label,
                                           optimal_damping, stable_window, two_bearing)
-from stabkit.fluids import SILICONE_GRADES, Oil
-from stabkit.rotor import RigidRotor, rigid_rotor_modes
-from stabkit.stability import threshold_speed
-from stabkit.support import SqueezeFilmDamper
+from ...fluids import SILICONE_GRADES, Oil
+from ...rotor import RigidRotor, rigid_rotor_modes
+from ...stability import threshold_speed
+from ...support import SqueezeFilmDamper
 
 def rpm(x: float) -> str:
     """120540.3 -> '120 540'."""
@@ -185,7 +185,8 @@ def section(figs_dir: Path, save) -> list[str]:
         "whirl of the spindle reached 1 um, and its frequency, for three support stiffnesses "
         "(O-ring preloads) and damping oils of 1 to 150 cSt in the squeeze-film cavity, "
         "against stabkit's predicted onset of instability for each row. Written by "
-        "`python scripts/make_validation.py` (code in `scripts/table3.py`; "
+        "`python scripts/make_validation.py` (model in `stabkit/examples/waumans2011.py`, "
+        "rendered by `stabkit/validation/studies/table3.py`; "
         "`python scripts/make_validation.py --only-table3` rewrites this section alone). "
         "**Nothing is tuned to the measurements**: every input is from the paper, the "
         "bundled design or an assumption stated here; the fits further down are labelled "

@@ -8,7 +8,7 @@ Tables 1 to 4 (stabkit/validation/data/viana2022_full_spectrum.csv); and, from t
 critical speed of the alternatives the paper leaves open and the settled +1x amplitude
 against speed, which explain the 35 Hz runs. Nothing is tuned.
 
-Used by ``python scripts/make_validation.py`` (``--only-lobed`` rewrites this section).
+Run by ``python scripts/make_validation.py`` (``--only-lobed`` rewrites this section).
 """
 
 from __future__ import annotations
@@ -20,8 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-DATA = ROOT / "stabkit" / "validation" / "data" / "viana2022_full_spectrum.csv"
+DATA = Path(__file__).resolve().parents[1] / "data" / "viana2022_full_spectrum.csv"
 HEADING = "## The lobed-bearing rotor of Viana et al. (2022): orbits and full spectra"
 CASES = (("elliptical", 0.25, 1), ("elliptical", 0.8, 2), ("three_lobe", 0.25, 3),
          ("three_lobe", 0.8, 4))
@@ -64,9 +63,9 @@ def _model(variant: str, kind: str, preload: float, speed: float):
     speed : float
         Shaft speed [Hz].
     """
-    from stabkit.examples import viana2022
-    from stabkit.fe import FERotor
-    from stabkit.transient import TRANSIENT_GRID, TransientModel
+    from ...examples import viana2022
+    from ...fe import FERotor
+    from ...transient import TRANSIENT_GRID, TransientModel
 
     if variant == "chosen":
         return viana2022.model(kind, preload, speed_hz=speed)
@@ -92,7 +91,7 @@ def _forward_1x(model) -> tuple[float, float]:
 def _run(args) -> dict:
     """One case at one speed, linear and nonlinear, started on the linear steady orbit
     (runs in a worker process)."""
-    from stabkit.progress import show_progress
+    from ...progress import show_progress
 
     show_progress(False)
     kind, preload, speed = args
@@ -160,7 +159,7 @@ def _linear(args) -> dict:
 def _sommerfeld(f: float) -> float:
     """Sommerfeld number of bearing 1 of the chosen rotor on its elliptical bearings
     (preload 0.25) at ``f`` Hz, under its static reaction [-]."""
-    from stabkit.examples import viana2022
+    from ...examples import viana2022
 
     model = _model("chosen", "elliptical", 0.25, f)
     load = float(np.hypot(*model.equilibrium().force[NODE]))
