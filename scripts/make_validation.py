@@ -191,7 +191,13 @@ def lobed_rotor() -> list[dict]:
     (stabkit/validation/studies/lobed.py)."""
     from stabkit.validation.studies.lobed import section
 
-    return [md(section(FIGS, save_figure))]
+    return [md(section(FIGS, save_figure)),
+            md(["### The linear rows of Tables 1 to 4 as validation cases", "",
+                "The cases `viana2022/...` of `stabkit.validation`: the -1x and +1x peaks of "
+                "the paper's linear model against the settled unbalance response of "
+                "stabkit's linear model (the column \"settled linear\" above), at the "
+                "tolerance of the printed digits.", ""]),
+            {"cases": "viana2022/"}]
 
 
 def fe_rotor() -> list[dict]:

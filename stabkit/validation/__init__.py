@@ -9,18 +9,19 @@ asserts every case; ``scripts/make_validation_results.py`` computes them all int
 
 from __future__ import annotations
 
-from . import fe, film, waumans
+from . import fe, film, viana, waumans
 from .case import KINDS, Case
 
 __all__ = ["COMPUTATIONS", "KINDS", "Case", "cases", "compute"]
 
-COMPUTATIONS = {**film.COMPUTATIONS, **waumans.COMPUTATIONS, **fe.COMPUTATIONS}
+COMPUTATIONS = {**film.COMPUTATIONS, **waumans.COMPUTATIONS, **fe.COMPUTATIONS,
+                **viana.COMPUTATIONS}
 """Computation name -> function of the case's inputs returning a dict of quantities."""
 
 
 def cases() -> list[Case]:
     """Every validation case of the package, in page order."""
-    return film.cases() + waumans.cases() + fe.cases()
+    return film.cases() + waumans.cases() + fe.cases() + viana.cases()
 
 
 def compute(case: Case):

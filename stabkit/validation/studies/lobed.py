@@ -20,6 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..viana import forward_1x
+
 DATA = Path(__file__).resolve().parents[1] / "data" / "viana2022_full_spectrum.csv"
 HEADING = "## The lobed-bearing rotor of Viana et al. (2022): orbits and full spectra"
 CASES = (("elliptical", 0.25, 1), ("elliptical", 0.8, 2), ("three_lobe", 0.25, 3),
@@ -81,13 +83,6 @@ def _model(variant: str, kind: str, preload: float, speed: float):
                           viana2022.static_force(r), (viana2022.UNBALANCE,), TRANSIENT_GRID)
 
 
-def _forward_1x(model) -> tuple[float, float]:
-    """(-1x, +1x) amplitudes [m] of the settled linear orbit at bearing 1,
-    x + i y = X_+ e^{i w t} + X_- e^{-i w t} with x = Re(X e^{i w t}), y = Re(Y e^{i w t})."""
-    X, Y = model.harmonic_response()[NODE, :2]
-    return abs(X - 1j * Y) / 2, abs(X + 1j * Y) / 2
-
-
 def _run(args) -> dict:
     """One case at one speed, linear and nonlinear, started on the linear steady orbit
     (runs in a worker process)."""
@@ -97,7 +92,7 @@ def _run(args) -> dict:
     kind, preload, speed = args
     model = _model("chosen", kind, preload, speed)
     out = {"kind": kind, "preload": preload, "speed": speed,
-           "harmonic": dict(zip((-1, 1), _forward_1x(model), strict=True))}
+           "harmonic": dict(zip((-1, 1), forward_1x(model), strict=True))}
     for linear in (True, False):
         t0 = time.perf_counter()
         res = model.simulate(DURATION, linear=linear, start="harmonic")
@@ -140,18 +135,18 @@ def _linear(args) -> dict:
     of :data:`PAPER_READING`); the chosen rotor's +1x amplitude over :data:`SWEEP`."""
     kind, preload = args
     out = {"kind": kind, "preload": preload, "sweep": np.array(
-        [_forward_1x(_model("chosen", kind, preload, f))[1] for f in SWEEP])}
+        [forward_1x(_model("chosen", kind, preload, f))[1] for f in SWEEP])}
     for variant in VARIANTS:
         crit = _critical(variant, kind, preload)
         same_ratio = crit * SPEEDS[2] / PAPER_CRITICAL
         modes = _forward_modes(_model(variant, kind, preload, crit))
         out[variant] = {"critical": crit, "modes": modes[modes[:, 0] < 1.2 * crit],
-                        "reading": [_forward_1x(_model(variant, kind, preload,
+                        "reading": [forward_1x(_model(variant, kind, preload,
                                                        crit * SPEEDS[2] / p))[1]
                                     for p in PAPER_READING],
-                        "at_35": _forward_1x(_model(variant, kind, preload, SPEEDS[2]))[1],
+                        "at_35": forward_1x(_model(variant, kind, preload, SPEEDS[2]))[1],
                         "same_ratio": same_ratio,
-                        "at_ratio": _forward_1x(_model(variant, kind, preload,
+                        "at_ratio": forward_1x(_model(variant, kind, preload,
                                                        same_ratio))[1]}
     return out
 
