@@ -79,7 +79,7 @@ def cases() -> list[Case]:
         for i, ref in enumerate(values, 1):
             out.append(Case(
                 f"friswell2010/{name}/{rpm}rpm/{quantity}{i}", SOURCE, f"Example {name}",
-                f"{rpm} rpm, mode {i}", f"{quantity} frequency [{unit}]",
+                f"Example {name}, {rpm} rpm, mode {i}", f"{quantity} frequency [{unit}]",
                 {"name": name, "rpm": float(rpm), "unit": unit}, ref, 0.005, "absolute",
                 "printed to 0.01: half of that", "friswell", f"{quantity}{i}",
                 MISSES.get((name, rpm, f"{quantity}{i}")), fast=True))

@@ -68,7 +68,7 @@ def cases() -> list[Case]:
             out.append(Case(
                 f"viana2022/table{table}/{kind}{preload}/{speed}Hz/{key}", SOURCE,
                 f"Table {table}: {kind.replace('_', '-')} bearing, preload {preload}",
-                f"{speed} Hz, linear model", f"{name} 1x amplitude at bearing 1 [um]",
+                f"Table {table}, {speed} Hz", f"{name} 1x amplitude at bearing 1 [um]",
                 {"kind": kind, "preload": float(preload), "speed_hz": float(speed)},
                 float(text) * 1e6, _printed_tolerance(text), "relative",
                 "printed to three significant figures: half a unit of the last",
