@@ -22,8 +22,10 @@ def load_frame(film: FilmCoefficients, W: float, load_angle: float):
 # --------------------------------------------------------------------------- closed forms
 @pytest.mark.parametrize("eps", [0.1, 0.3, 0.5, 0.8])
 def test_short_bearing_limit(eps):
-    """L/D = 1/16 approaches Ocvirk's short bearing (film.short_bearing): load and
-    the eight coefficients within 2 %."""
+    """L/D = 1/16 approaches Ocvirk's short bearing (film.short_bearing): load and the eight
+    coefficients within 1 %, what the limit supports (the neglected circumferential
+    pressure flow is of order (L/D)^2 = 0.4 %, times a factor that grows with eps;
+    docs/validation-film.md, section 4)."""
     LD = 1 / 16
     bearing = JournalBearing(BearingGeometry.plain(LD * D, D, C), Oil(MU))
     sol = bearing.solve((eps, 0.0), SPEED)
@@ -31,12 +33,12 @@ def test_short_bearing_limit(eps):
     W = sol.load
     ref = short_bearing(eps, LD)
     S = MU * N * LD * D * D * (R / C) ** 2 / W
-    assert S == pytest.approx(ref.sommerfeld, rel=0.02)
+    assert S == pytest.approx(ref.sommerfeld, rel=0.01)
     load_angle = np.arctan2(-sol.force[1], -sol.force[0])
     Kb, Cb = load_frame(film, W, load_angle)
-    # each coefficient within 2 % of the largest coefficient of its matrix
-    assert np.abs(Kb - ref.K).max() <= 0.02 * np.abs(ref.K).max()
-    assert np.abs(Cb - ref.C).max() <= 0.02 * np.abs(ref.C).max()
+    # each coefficient within 1 % of the largest coefficient of its matrix
+    assert np.abs(Kb - ref.K).max() <= 0.01 * np.abs(ref.K).max()
+    assert np.abs(Cb - ref.C).max() <= 0.01 * np.abs(ref.C).max()
 
 
 # --------------------------------------------------------------------------- second method
