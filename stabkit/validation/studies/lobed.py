@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..viana import forward_1x
+from ..viana import first_critical, forward_1x, forward_modes, sommerfeld
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "viana2022_full_spectrum.csv"
 HEADING = "## The lobed-bearing rotor of Viana et al. (2022): orbits and full spectra"
@@ -106,25 +106,9 @@ def _run(args) -> dict:
     return out
 
 
-def _forward_modes(model) -> np.ndarray:
-    """(frequency [Hz], damping ratio [-]) of the lightly damped forward whirl modes, by
-    frequency, with the films' eight coefficients at the static equilibrium (the strongly
-    damped forward modes, damping ratios above 0.6 here, are the journals' rigid-body
-    motions in their films)."""
-    modes = model.rotor.modes(model.speed, bearings=model.linear_bearings())
-    forward = np.array([(m.mode.damped_freq / (2 * np.pi), m.mode.damping_ratio)
-                        for m in modes.modes
-                        if m.mode.whirl == "forward" and m.mode.damping_ratio < 0.3])
-    return forward[np.argsort(forward[:, 0])]
-
-
 def _critical(variant: str, kind: str, preload: float) -> float:
-    """First forward critical speed [Hz]: the first lightly damped forward whirl frequency
-    (:func:`_forward_modes`, coefficients at each speed's equilibrium) equal to the speed."""
-    from scipy.optimize import brentq
-
-    return brentq(lambda f: _forward_modes(_model(variant, kind, preload, f))[0, 0] - f,
-                  15.0, 60.0, xtol=1e-3)
+    """First forward critical speed [Hz] of a rotor variant (:func:`first_critical`)."""
+    return first_critical(lambda f: _model(variant, kind, preload, f))
 
 
 def _linear(args) -> dict:
@@ -139,7 +123,7 @@ def _linear(args) -> dict:
     for variant in VARIANTS:
         crit = _critical(variant, kind, preload)
         same_ratio = crit * SPEEDS[2] / PAPER_CRITICAL
-        modes = _forward_modes(_model(variant, kind, preload, crit))
+        modes = forward_modes(_model(variant, kind, preload, crit))
         out[variant] = {"critical": crit, "modes": modes[modes[:, 0] < 1.2 * crit],
                         "reading": [forward_1x(_model(variant, kind, preload,
                                                        crit * SPEEDS[2] / p))[1]
@@ -149,16 +133,6 @@ def _linear(args) -> dict:
                         "at_ratio": forward_1x(_model(variant, kind, preload,
                                                        same_ratio))[1]}
     return out
-
-
-def _sommerfeld(f: float) -> float:
-    """Sommerfeld number of bearing 1 of the chosen rotor on its elliptical bearings
-    (preload 0.25) at ``f`` Hz, under its static reaction [-]."""
-    from ...examples import viana2022
-
-    model = _model("chosen", "elliptical", 0.25, f)
-    load = float(np.hypot(*model.equilibrium().force[NODE]))
-    return viana2022.bearing("elliptical", 0.25).sommerfeld(load, model.speed)
 
 
 def _fmt(v) -> str:
@@ -326,7 +300,8 @@ def section(figs_dir: Path, save) -> list[str]:
             f"bending mode; eight coefficients at each speed's equilibrium) equals the "
             f"speed: **{crit:.1f} Hz** (paper: about {PAPER_CRITICAL:g} Hz). "
             "Sommerfeld number S = mu N L D (R/c)^2 / W of bearing 1 under its static "
-            "reaction: " + ", ".join(f"{_sommerfeld(f):.3g} at {f:g} Hz" for f in (15.0, 60.0))
+            "reaction: " + ", ".join(f"{sommerfeld(f)['S']:.3g} at {f:g} Hz"
+                                     for f in (15.0, 60.0))
             + " (paper: from about 0.049 to 0.2 over 15 to 60 Hz).", ""]
     for kind, preload, table in CASES:
         name = f"{kind.replace('_', '-')} bearing, preload {preload:g}"
