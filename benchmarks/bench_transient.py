@@ -61,7 +61,7 @@ def film_reference(kind: str, preload: float) -> float:
     for k in range(200):
         t0 = time.perf_counter()
         sol = problem.solve(e[0] + 1e-3 * np.sin(k), e[1], 1e-4, -1e-4, active=active)
-        sol._state.perturbation(boundary=False)
+        sol.state.perturbation(boundary=False)
         times.append(time.perf_counter() - t0)
     return float(np.median(times))
 

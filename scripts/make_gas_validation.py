@@ -35,16 +35,17 @@ from threadpoolctl import threadpool_limits  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from docs_output import save_figure, write_page  # noqa: E402
+from docs_output import md, save_figure, store_page  # noqa: E402
 
 from stabkit.bearing import DEFAULT_GRID, JournalBearing  # noqa: E402
 from stabkit.errors import ConvergenceError  # noqa: E402
 from stabkit.film.gas_first_order import first_order_gas_bearing  # noqa: E402
 from stabkit.film.coefficients import FilmCoefficients  # noqa: E402
-from stabkit.film.compressible import GasFilmProblem, _GasState  # noqa: E402
+from stabkit.film.compressible import GasFilmProblem, GasFilmState  # noqa: E402
 from stabkit.film.geometry import BearingGeometry, Lobe  # noqa: E402
 from stabkit.film.impedance import fit_impedance  # noqa: E402
 from stabkit.film.incompressible import ReynoldsProblem, coefficients_at  # noqa: E402
+from stabkit.examples import waumans2011  # noqa: E402
 from stabkit.fluids import Gas  # noqa: E402
 from stabkit.models import RotorBearingSystem  # noqa: E402
 from stabkit.stability import modal_analysis, whirl_consistent_mode  # noqa: E402
@@ -53,29 +54,24 @@ DOCS = ROOT / "docs"
 OUT = DOCS / "validation-gas.md"
 FIGS = DOCS / "figures" / "gas"
 
-# The seed's bearing (Waumans et al. 2011, Table 2, design values)
-R = 3e-3            # journal radius r [m]
-L = 6e-3            # bearing length [m]
-C = 10e-6           # radial clearance [m]
-AW = 5e-6           # wave amplitude a_w [m]
-WAVES = 3           # section angle 120 deg
-GROOVE = np.radians(36.0)
-PA = 101325.0       # ambient pressure [Pa]
+# The seed's bearing (Waumans et al. 2011, Table 2, design values; stabkit.examples.waumans2011)
+R = waumans2011.WAVE["diameter"] / 2        # journal radius r [m]
+L = waumans2011.WAVE["length"]              # bearing length [m]
+C = waumans2011.WAVE["clearance"]           # radial clearance [m]
+AW = waumans2011.WAVE["amplitude"]          # wave amplitude a_w [m]
+WAVES = waumans2011.WAVE["waves"]           # section angle 120 deg
+GROOVE = waumans2011.WAVE["groove_width"]   # [rad]
+PA = waumans2011.AMBIENT_PRESSURE           # ambient pressure [Pa]
 AIR = Gas.air()     # 20 C
 MU = AIR.viscosity
-ROTOR = 3.335e-3    # rotor mass per bearing: half of the seed's 6.67 g rotor [kg]
+ROTOR = waumans2011.MASS_PER_BEARING        # half of the seed's 6.67 g rotor [kg]
 GRAVITY = 9.81
 
-# The paper's predictions (section 3.2 and 4.3)
-PAPER_KII_500 = 0.472e6     # N/m at 500 000 rpm, nu = omega/2
-PAPER_KIJ_500 = 0.077e6
-PAPER_KII_150 = 0.17e6      # N/m at 150 000 rpm
-# The paper's Table 3: (support stiffness [N/um], oil, threshold [rpm], whirl [Hz])
-PAPER_TABLE3 = [(0.14, "no oil", 120540, 815), (0.14, "1 cSt", 136320, 870),
-                (0.14, "5.3 cSt", 145200, 887), (0.14, "32 cSt", 169560, 1000),
-                (0.38, "no oil", 138000, 922), (0.38, "5.3 cSt", 144300, 942),
-                (0.38, "22 cSt", 150000, 970), (0.38, "32 cSt", 151200, 990),
-                (0.38, "150 cSt", 133800, 927)]
+# The paper's predictions (section 3.2 and 4.3) and its Table 3 rows with whirl
+PAPER_KII_500, PAPER_KIJ_500 = waumans2011.PAPER_K500
+PAPER_KII_150 = waumans2011.PAPER_KII
+PAPER_TABLE3 = [(k, waumans2011.oil_label(cst), n, f) for k, cst, n, f in waumans2011.TABLE3
+                if n is not None]
 
 STUDY_GRIDS = [(36, 6), (72, 12), (144, 24), (288, 48)]
 GRIDS = STUDY_GRIDS + ([tuple(DEFAULT_GRID)] if tuple(DEFAULT_GRID) not in STUDY_GRIDS
@@ -136,8 +132,7 @@ def sci(x: float) -> str:
 
 def wave(groove_position: float = CHOSEN, clearance: float = C) -> BearingGeometry:
     """The seed's wave bearing (Table 2) with its grooves at ``groove_position``."""
-    return BearingGeometry.wave(L, 2 * R, clearance, AW, waves=WAVES, groove_width=GROOVE,
-                                groove_position=groove_position)
+    return waumans2011.wave_geometry(groove_position, clearance)
 
 
 def wave_without_grooves() -> BearingGeometry:
@@ -175,7 +170,7 @@ def gas_solve(problem: GasFilmProblem, e) -> tuple:
     try:
         return problem.solve(*e), None
     except ConvergenceError as exc:
-        state = _GasState(problem, np.asarray(e, dtype=float))
+        state = GasFilmState(problem, np.asarray(e, dtype=float))
         P, its, res = state.newton(problem.bearing_number, None, tol=1e-9)
         if P is None:
             raise
@@ -199,7 +194,7 @@ def first_order() -> tuple[list[str], dict]:
             errs = []
             for grid in GRIDS:
                 pr = GasFilmProblem(g, MU, w, PA, *grid)
-                Z = pr.solve(0.0, 0.0)._state.impedance(ratios)
+                Z = pr.solve(0.0, 0.0).state.impedance(ratios)
                 errs.append(float(np.abs(Z - Zref).max() / np.abs(Zref).max()))
             half = first_order_gas_bearing(lam, ell, 0.5)
             cases.append(dict(ell=ell, lam=lam, errs=errs, half=half))
@@ -289,10 +284,10 @@ def small_lambda() -> tuple[list[str], dict]:
             sol, msg = gas_solve(gas, e)
             if msg:
                 # the residual Newton levels off at (run on with no stopping test)
-                floor = _GasState(gas, np.asarray(e, dtype=float)).newton(lam, None,
+                floor = GasFilmState(gas, np.asarray(e, dtype=float)).newton(lam, None,
                                                                           tol=0.0)[2]
                 failures.append((lam, e, msg, floor))
-            Z = sol._state.impedance([0.0, small])
+            Z = sol.state.impedance([0.0, small])
             Kg, Cg = Z[0].real, Z[1].imag / (small * w)
             so, Ki, Ci = coefficients_at(inc, *e)
             errs = [float(np.abs(sol.force - so.force).max() / np.abs(so.force).max()),
@@ -337,7 +332,7 @@ def small_lambda() -> tuple[list[str], dict]:
                 "like 1/Λ, and crosses 1e-11 near Λ = 1e-3 on this grid; the continuation in Λ that follows the "
                 "failure starts at Λ/16, where the floor is higher still. The rows marked "
                 "\"Newton tol 1e-9\" use the solver's own Newton iteration "
-                "(`_GasState.newton`, same equations and Jacobian) with the tolerance 1e-9. "
+                "(`GasFilmState.newton`, same equations and Jacobian) with the tolerance 1e-9. "
                 "Reported as a bug.", ""]
     return out, dict(failures=failures, ratio_mean=ratios.mean(axis=0))
 
@@ -356,15 +351,15 @@ def perturbation_vs_fd() -> tuple[list[str], dict]:
         for e in positions:
             e = np.asarray(e, dtype=float)
             sol = pr.solve(*e)
-            K = sol._state.impedance([0.0])[0].real
+            K = sol.state.impedance([0.0])[0].real
             errs = []
             for h in steps:
                 Kfd = np.zeros((2, 2))
                 for k in range(2):
                     d = np.zeros(2)
                     d[k] = h
-                    fp = pr.solve(*(e + d), start=sol._state.P).force
-                    fm = pr.solve(*(e - d), start=sol._state.P).force
+                    fp = pr.solve(*(e + d), start=sol.state.P).force
+                    fm = pr.solve(*(e - d), start=sol.state.P).force
                     Kfd[:, k] = -(fp - fm) / (2 * h * C)
                 errs.append(float(np.abs(K - Kfd).max() / np.abs(Kfd).max()))
             worst[name] = max(worst.get(name, 0.0), min(errs))
@@ -408,7 +403,7 @@ def seed_readings() -> tuple[list[str], dict]:
     for label, g in cases:
         b = JournalBearing(g, AIR, ambient_pressure=PA)
         sol5 = b.solve((0.0, 0.0), w5)
-        Z5 = sol5._state.impedance([0.5])[0]
+        Z5 = sol5.state.impedance([0.5])[0]
         Z15 = b.impedance(w15, [0.5], eccentricity=(0.0, 0.0))[0]
         d = iso(Z5, 0.5 * w5)
         d["kii150"] = iso(Z15, 0.5 * w15)["kii"]
@@ -611,8 +606,8 @@ def seed_convergence() -> tuple[list[str], dict]:
     for grid in GRIDS:
         pr5 = GasFilmProblem(wave(CHOSEN), MU, w5, PA, *grid)
         pr15 = GasFilmProblem(wave(CHOSEN), MU, w15, PA, *grid)
-        d = iso(pr5.solve(0.0, 0.0)._state.impedance([0.5])[0], 0.5 * w5)
-        d["kii150"] = iso(pr15.solve(0.0, 0.0)._state.impedance([0.5])[0], 0.5 * w15)["kii"]
+        d = iso(pr5.solve(0.0, 0.0).state.impedance([0.5])[0], 0.5 * w5)
+        d["kii150"] = iso(pr15.solve(0.0, 0.0).state.impedance([0.5])[0], 0.5 * w15)["kii"]
         vals.append(d)
     n = len(STUDY_GRIDS)
     names = [("kii", "k_ii [N/µm]", 1e-6), ("kij", "k_ij [N/µm]", 1e-6),
@@ -837,9 +832,9 @@ def threshold(parts_cross: float) -> tuple[list[str], dict]:
             w = rpm(n_rpm)
             if gravity:
                 eq = b.equilibrium((0.0, -W), w)
-                state, pos = eq.solution._state, eq.eccentricity
+                state, pos = eq.solution.state, eq.eccentricity
             else:
-                state, pos = b.film(w).solve(0.0, 0.0)._state, np.zeros(2)
+                state, pos = b.film(w).solve(0.0, 0.0).state, np.zeros(2)
             cache[key] = (w, state, pos)
         return cache[key]
 
@@ -897,7 +892,7 @@ def threshold(parts_cross: float) -> tuple[list[str], dict]:
     # context: the same wave without grooves, iterated whirl frequency, centred
     def iterated_ng(n_rpm):
         w = rpm(n_rpm)
-        state = b_ng.film(w).solve(0.0, 0.0)._state
+        state = b_ng.film(w).solve(0.0, 0.0).state
 
         def system_at(nu):
             z = state.impedance([nu / w])[0]
@@ -990,8 +985,10 @@ def threshold(parts_cross: float) -> tuple[list[str], dict]:
 
 def main() -> None:
     t0 = time.perf_counter()
-    doc = ["# Validation of the gas-film solver", "",
-           "Written by `python scripts/make_gas_validation.py`; every number below is "
+    blocks = [md([
+           "# Validation of the gas-film solver", "",
+           "Written by `python scripts/make_gas_validation.py` from "
+           "`stabkit/validation/results.json`; every number below is "
            "computed by that script from stabkit, except the seed paper's values (Waumans "
            "et al., J. Micromech. Microeng. 21 (2011) 104014: Table 2, sections 3.2 and "
            "4.3, Table 3), which it quotes. The journal turns from +x towards +y; the film "
@@ -1001,7 +998,7 @@ def main() -> None:
            f"the default grid of `JournalBearing` is {grid_name(DEFAULT_GRID)}. The "
            "isothermal compressible Reynolds equation and its perturbation are in "
            "`stabkit/film/compressible.py`, the first-order theory in "
-           "[gas-first-order.md](gas-first-order.md).", ""]
+           "[gas-first-order.md](gas-first-order.md).", ""])]
     parts = {}
     for key, fn in (("theory", first_order), ("small", small_lambda),
                     ("fd", perturbation_vs_fd), ("readings", seed_readings),
@@ -1014,9 +1011,14 @@ def main() -> None:
         result = fn()
         lines, res = (result, None) if key == "figures" else result
         parts[key] = res
-        doc += lines
+        blocks.append(md(lines))
+        if key == "readings":
+            blocks += [md(["The paper's values of section 3.2 and 4.3 against the chosen "
+                           "reading on the default grid, cases `waumans2011/wave_bearing/...` "
+                           "of `stabkit.validation`:", ""]),
+                       {"cases": "waumans2011/wave_bearing/"}]
         print(f"  section {key}: {time.perf_counter() - t:.1f} s")
-    write_page(OUT, "\n".join(doc) + "\n")
+    store_page(OUT.name, blocks)
     print(f"total {time.perf_counter() - t0:.1f} s")
 
 

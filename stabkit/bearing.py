@@ -331,7 +331,7 @@ class JournalBearing:
             raise InputError("the impedance at whirl frequencies is for gas films; an oil "
                              "film's coefficients do not depend on the whirl frequency.")
         e = self._position_for(speed, load, eccentricity)
-        return self.film(speed).solve(*e)._state.impedance(whirl_ratios)
+        return self.film(speed).solve(*e).state.impedance(whirl_ratios)
 
     def impedance_model(self, speed: float, *, load=None, eccentricity=None,
                         whirl_ratios=None, tol: float = 2e-3) -> RationalImpedance:
@@ -458,7 +458,7 @@ class JournalBearing:
         for w in progress(speeds, "gas-film coefficients over speed"):
             if load is not None:
                 e = self.equilibrium(load, w, start=e).eccentricity
-            state = self.film(w).solve(*e)._state
+            state = self.film(w).solve(*e).state
             r = np.where(ratios > 0, ratios, 1e-6)       # damping at 0: the limit
             Z = state.impedance(r)
             ecc.append(e)
@@ -483,14 +483,14 @@ def _gas_equilibrium(bearing: JournalBearing, load, speed: float, start) -> Equi
     problem = bearing.film(speed)
 
     def evaluate(pos, previous):
-        sol = problem.solve(*pos, start=None if previous is None else previous._state.P)
-        return sol, sol._state.static_stiffness()
+        sol = problem.solve(*pos, start=None if previous is None else previous.state.P)
+        return sol, sol.state.static_stiffness()
 
     e0 = np.zeros(2) if start is None else np.asarray(start, dtype=float)
     # the gas film itself is converged to about 1e-10
     e, sol, its, res = newton_journal(evaluate, W, e0, bearing.geometry, 1e-8, 60)
-    K = sol._state.static_stiffness()
-    C = sol._state.impedance([1e-6])[0].imag / (1e-6 * speed)
+    K = sol.state.static_stiffness()
+    C = sol.state.impedance([1e-6])[0].imag / (1e-6 * speed)
     return Equilibrium(e, W, sol, K, C, its, res)
 
 

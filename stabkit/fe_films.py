@@ -96,7 +96,7 @@ class FilmSupport:
                               else _positive("contact limit", contact_limit, "m"))
         self.solves = 0
         self._active: np.ndarray | None = None
-        self._state = None
+        self.state = None
 
     def force(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Film force on the journal [N] at displacement u [m] and velocity v [m/s].
@@ -110,12 +110,12 @@ class FilmSupport:
                                  active=self._active)
         self.solves += 1
         self._active = sol.cavitated.ravel()
-        self._state = sol._state
+        self.state = sol.state
         return sol.force
 
     def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) [N/m, N s/m] at the last state of :meth:`force`."""
-        return self._state.perturbation(boundary=False)
+        return self.state.perturbation(boundary=False)
 
     def check(self, u: np.ndarray, t: float) -> None:
         """Raise :class:`JournalContact` if the film at u [m] (time t [s]) is thinner

@@ -125,7 +125,7 @@ from .fe import FERotor, LinearBearing, Unbalance, node_index
 from .fe_films import (TRANSIENT_GRID, RotorOnFilms, StaticEquilibrium, support_forces,
                        support_jacobians)
 from .film.geometry import BearingGeometry
-from .film.incompressible import ReynoldsProblem, _contact_radius
+from .film.incompressible import ReynoldsProblem, contact_radius
 from .progress import progress
 from .spectrum import FullSpectrum, Orbit
 from .threads import one_blas_thread
@@ -740,7 +740,7 @@ def _steps_needed(harmonic: int, tol: float) -> int:
 def _boundary(geometry: BearingGeometry, points: int = 360) -> np.ndarray:
     """Journal-centre positions at which the journal touches the bore (k, 2) [m]."""
     phi = np.linspace(0.0, 2 * np.pi, points, endpoint=False)
-    r = np.array([_contact_radius(geometry, np.array([np.cos(p), np.sin(p)]))
+    r = np.array([contact_radius(geometry, np.array([np.cos(p), np.sin(p)]))
                   for p in phi]) * geometry.clearance
     return np.column_stack([r * np.cos(phi), r * np.sin(phi)])
 

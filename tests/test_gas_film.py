@@ -42,7 +42,7 @@ def test_static_perturbation_equals_finite_differences(geometry):
     pr = GasFilmProblem(geometry, MU_AIR, 500000 * np.pi / 30)
     e = np.array([0.2, -0.1])
     sol = pr.solve(*e)
-    K = sol._state.impedance([0.0])[0].real
+    K = sol.state.impedance([0.0])[0].real
     h = 1e-5
     Kfd = np.zeros((2, 2))
     for k in range(2):
@@ -56,21 +56,18 @@ def seed_coefficients(rpm):
     g = BearingGeometry.wave(L, 2 * R, C, 5e-6, groove_position=1.0)
     w = rpm * np.pi / 30
     pr = GasFilmProblem(g, MU_AIR, w, n_theta=144)
-    Z = pr.solve(0.0, 0.0)._state.impedance([0.5])[0]
+    Z = pr.solve(0.0, 0.0).state.impedance([0.5])[0]
     return Z.real, Z.imag / (0.5 * w)
 
 
-def test_seed_wave_bearing_coefficients():
-    """Waumans et al. (2011), section 3.2: k_ii = 0.472 N/um and k_ij = 0.077 N/um at
-    500 000 rpm and half-synchronous whirl (within 3 % and 5 %); section 4.3: k_ii = 0.17
-    N/um at 150 000 rpm (within 5 %). The centred three-wave film is isotropic."""
-    K, Cm = seed_coefficients(500000)
-    assert K[0, 0] == pytest.approx(K[1, 1], rel=1e-9)
-    assert K[0, 1] == pytest.approx(-K[1, 0], rel=1e-9)
-    assert K[0, 0] == pytest.approx(0.472e6, rel=0.03)
-    assert K[0, 1] == pytest.approx(0.077e6, rel=0.05)
-    K150, _ = seed_coefficients(150000)
-    assert K150[0, 0] == pytest.approx(0.17e6, rel=0.05)
+def test_seed_wave_bearing_is_isotropic_when_centred():
+    """The centred three-wave film of Waumans et al. (2011) is isotropic (its k_ii and k_ij
+    against the paper's are the cases waumans2011/wave_bearing/... of stabkit.validation)."""
+    for rpm in (500000, 150000):
+        K, Cm = seed_coefficients(rpm)
+        assert K[0, 0] == pytest.approx(K[1, 1], rel=1e-9)
+        assert K[0, 1] == pytest.approx(-K[1, 0], rel=1e-9)
+        assert Cm[0, 0] == pytest.approx(Cm[1, 1], rel=1e-9)
 
 
 def test_bad_gas_inputs():
@@ -88,7 +85,7 @@ def _seed_film(rpm, n_theta=96):
 
     g = BearingGeometry.wave(L, 2 * R, C, 5e-6, groove_position=1.0)
     w = rpm * np.pi / 30
-    state = GasFilmProblem(g, MU_AIR, w, n_theta=n_theta).solve(0.0, 0.0)._state
+    state = GasFilmProblem(g, MU_AIR, w, n_theta=n_theta).solve(0.0, 0.0).state
     ratios = np.concatenate([[0.0], np.geomspace(0.05, 2.0, 16)])
     fit = fit_impedance(ratios * w, state.impedance(ratios), tol=0.005)
     return w, state, fit
@@ -180,7 +177,7 @@ def test_centred_plain_bearing_matches_first_order_theory(L_over_D, bearing_numb
     errors = []
     for grid in ((72, 12), (144, 24)):
         Z = GasFilmProblem(g, mu, w, ambient_pressure=pa, n_theta=grid[0],
-                           n_z=grid[1]).solve(0.0, 0.0)._state.impedance(ratios)
+                           n_z=grid[1]).solve(0.0, 0.0).state.impedance(ratios)
         Z[0] = Z[0].real                       # no damping term at zero whirl
         errors.append(np.abs(Z - Zref).max() / np.abs(Zref).max())
     assert errors[1] <= 0.005
@@ -197,7 +194,7 @@ def test_transient_of_nonlinear_film_reproduces_impedance():
     w = 5.0 * pa * C ** 2 / (6 * mu * R ** 2)              # Lambda = 5
     pr = GasFilmProblem(BearingGeometry.plain(L, 2 * R, C), mu, w, pa, 72, 12)
     nu, amp = 0.5 * w, 1e-3
-    Z = pr.solve(0.0, 0.0)._state.impedance([0.5])[0]
+    Z = pr.solve(0.0, 0.0).state.impedance([0.5])[0]
     periods, per_period = 6, 64
     T = 2 * np.pi / nu
     t, F = transient_forces(pr, lambda t: (amp * np.sin(nu * t), 0.0), periods * T,

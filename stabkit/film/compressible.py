@@ -53,7 +53,7 @@ from ..threads import one_blas_thread
 from .incompressible import FilmForce
 from .mesh import Mesh, build_mesh
 
-__all__ = ["GasFilmProblem", "GasFilmSolution", "transient_forces"]
+__all__ = ["GasFilmProblem", "GasFilmSolution", "GasFilmState", "transient_forces"]
 
 _STEP = 1e-30          # complex step
 
@@ -145,7 +145,7 @@ class GasFilmSolution(FilmForce):
     iterations: int
     residual: float
     elapsed: float
-    _state: object = field(default=None, repr=False, compare=False)
+    state: object = field(default=None, repr=False, compare=False)
 
     def plot(self, ax=None):
         """Pressure above ambient over the unrolled bore (mirrored about the mid-plane)."""
@@ -153,9 +153,9 @@ class GasFilmSolution(FilmForce):
 
         if ax is None:
             _, ax = plt.subplots(figsize=(6.5, 3.8))
-        m, R = self.mesh, self._state.problem.geometry.radius
+        m, R = self.mesh, self.state.problem.geometry.radius
         z = np.concatenate([-m.zeta[::-1], m.zeta]) * R * 1e3
-        pa = self._state.problem.ambient_pressure
+        pa = self.state.problem.ambient_pressure
         p = (np.concatenate([self.pressure[:, ::-1], self.pressure], axis=1).T - pa) * 1e-3
         cs = ax.contourf(np.degrees(m.theta), z, p, levels=20, cmap="Greys")
         ax.figure.colorbar(cs, ax=ax, label="pressure above ambient [kPa]")
@@ -235,7 +235,7 @@ class GasFilmProblem:
 
     def _solve(self, e_x, e_y, start) -> GasFilmSolution:
         t0 = time.perf_counter()
-        state = _GasState(self, np.array([e_x, e_y], dtype=float))
+        state = GasFilmState(self, np.array([e_x, e_y], dtype=float))
         P, its, res = state.newton(self.bearing_number, start)
         if P is None:                  # continuation in Lambda from a quarter
             P, its = np.ones(state.n), 0
@@ -276,9 +276,9 @@ def transient_forces(problem: GasFilmProblem, position, t_end: float, steps: int
     forces : ndarray (steps + 1, 2)
         Film force on the journal [N].
     """
-    state = _GasState(problem, np.asarray(position(0.0), dtype=float))
+    state = GasFilmState(problem, np.asarray(position(0.0), dtype=float))
     lam = problem.bearing_number
-    P = start if start is not None else problem.solve(*position(0.0))._state.P
+    P = start if start is not None else problem.solve(*position(0.0)).state.P
     times = np.linspace(0.0, t_end, steps + 1)
     dtau = problem.speed * t_end / steps
     V = state.volume
@@ -306,7 +306,7 @@ def transient_forces(problem: GasFilmProblem, position, t_end: float, steps: int
     return times, np.array(forces)
 
 
-class _GasState:
+class GasFilmState:
     """Discrete gas-film equations at one journal position."""
 
     def __init__(self, problem: GasFilmProblem, ecc: np.ndarray):

@@ -50,7 +50,8 @@ from .flow_regime import turbulence_factors
 from .geometry import BearingGeometry
 from .mesh import Mesh, build_mesh
 
-__all__ = ["FilmSolution", "solve_film", "ReynoldsProblem", "minimum_film_thickness"]
+__all__ = ["BandedReynoldsMatrix", "CyclicReynoldsMatrix", "FilmSolution", "ReynoldsProblem",
+           "contact_radius", "minimum_film_thickness", "solve_film"]
 
 
 class FilmForce:
@@ -127,7 +128,7 @@ class FilmSolution(FilmForce):
     residual: float
     iterations: int
     elapsed: float
-    _state: object = field(default=None, repr=False, compare=False)
+    state: object = field(default=None, repr=False, compare=False)
 
     @property
     def cavitation_boundary(self) -> np.ndarray:
@@ -152,7 +153,7 @@ class FilmSolution(FilmForce):
         if ax is None:
             _, ax = plt.subplots(figsize=(6.5, 3.8))
         m = self.mesh
-        R = self._state.radius if self._state is not None else 1.0
+        R = self.state.radius if self.state is not None else 1.0
         z = np.concatenate([-m.zeta[::-1], m.zeta]) * R * 1e3
         p = np.concatenate([self.pressure[:, ::-1], self.pressure], axis=1).T * 1e-6
         cs = ax.contourf(np.degrees(m.theta), z, p, levels=20, cmap="Greys")
@@ -388,7 +389,7 @@ class ReynoldsProblem:
         return state.solution(time.perf_counter() - t0, its, res)
 
 
-class _Banded:
+class BandedReynoldsMatrix:
     """Symmetric positive-definite Reynolds matrix in banded (upper) storage.
 
     In the theta-major numbering the matrix is banded with bandwidth n_z unless the film
@@ -429,7 +430,7 @@ class _Banded:
         return _Solver(cav, cho=cho)
 
 
-class _Cyclic(_Banded):
+class CyclicReynoldsMatrix(BandedReynoldsMatrix):
     """A film that wraps round the bore, as a banded matrix in a zig-zag order.
 
     Numbering the theta cells 0, N-1, 1, N-2, 2, ... puts every cell within two places of
@@ -476,7 +477,7 @@ class _Cyclic(_Banded):
         self.offsets = offsets
 
     def matvec(self, x: np.ndarray) -> np.ndarray:
-        y = _Banded.matvec(self, x)
+        y = BandedReynoldsMatrix.matvec(self, x)
         for a, b, v in self.seam:
             y[a] += v * x[b]
             y[b] += v * x[a]
@@ -499,12 +500,12 @@ class _Cyclic(_Banded):
 
 
 def _system(diag, offsets, extra, nz):
-    return _Cyclic(diag, offsets, extra, nz) if extra else _Banded(diag, offsets)
+    return CyclicReynoldsMatrix(diag, offsets, extra, nz) if extra else BandedReynoldsMatrix(diag, offsets)
 
 
 @dataclass
 class _Solver:
-    """Solves with a banded Cholesky factor (in the zig-zag order of a :class:`_Cyclic`
+    """Solves with a banded Cholesky factor (in the zig-zag order of a :class:`CyclicReynoldsMatrix`
     film when ``order`` is given); the cavitated unknowns stay zero."""
 
     cav: np.ndarray
@@ -524,7 +525,7 @@ class _Solver:
         return x
 
 
-def _active_set(system: _Banded, b: np.ndarray, active: np.ndarray | None,
+def _active_set(system: BandedReynoldsMatrix, b: np.ndarray, active: np.ndarray | None,
                 max_iterations: int):
     """Primal-dual active-set solution of P >= 0, M P - b >= 0, P (M P - b) = 0."""
     n = b.size
@@ -807,7 +808,7 @@ def coefficients_at(problem: ReynoldsProblem, e_x: float, e_y: float,
     places the film boundary between cells (see :meth:`_State.perturbation`).
     """
     sol = problem.solve(e_x, e_y, active=active)
-    K, C = sol._state.perturbation(boundary)
+    K, C = sol.state.perturbation(boundary)
     return sol, K, C
 
 
@@ -865,7 +866,7 @@ def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
     else:                     # half way to the bore, 45 degrees ahead of the load
         a = np.arctan2(W[1], W[0]) + np.pi / 4
         u = np.array([np.cos(a), np.sin(a)])
-        e = 0.5 * _contact_radius(problem.geometry, u) * u
+        e = 0.5 * contact_radius(problem.geometry, u) * u
 
     first_active = active
 
@@ -875,7 +876,7 @@ def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
         return sol, K
 
     e, sol, its, res = newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
-    K, C = sol._state.perturbation()
+    K, C = sol.state.perturbation()
     return Equilibrium(e, W, sol, K, C, its, res)
 
 
@@ -928,7 +929,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
         if res < tol:
             return e, sol, it - 1, res
         step = np.linalg.solve(K * c, sol.force + W)
-        eps, wall = float(np.hypot(*e)), _contact_radius(geometry, e + step)
+        eps, wall = float(np.hypot(*e)), contact_radius(geometry, e + step)
         new_eps = float(np.hypot(*(e + step)))
         limit = eps + 0.5 * (0.995 * wall - eps) if new_eps > eps else np.inf
         lam = min(1.0, (limit - eps) / (new_eps - eps)) if new_eps > limit else 1.0
@@ -947,7 +948,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
                     f"no equilibrium: the film cannot carry {Wn:.4g} N (reached eps = "
                     f"{eps:.4f} of a wall at {wall:.4f})", res, it, e)
         e, (sol, K), res = trial, new, new_res
-        if np.hypot(*e) > 0.99 * _contact_radius(geometry, e) and res > tol:
+        if np.hypot(*e) > 0.99 * contact_radius(geometry, e) and res > tol:
             raise ConvergenceError(
                 f"no equilibrium: the film cannot carry {Wn:.4g} N below eps = 0.99 of the "
                 f"wall (reached eps = {np.hypot(*e):.4f})", res, it, e)
@@ -963,7 +964,7 @@ def _transfer(solution: FilmSolution, mesh: Mesh) -> np.ndarray:
     return solution.cavitated[np.ix_(it, iz)].ravel()
 
 
-def _contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
+def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
     """Eccentricity ratio at which the journal, moved in the direction of e, touches the
     bore (1 for a plain bore)."""
     n = np.hypot(*e)

@@ -4,11 +4,11 @@ The rotor of :mod:`stabkit.examples.viana2022` (FE shaft, disk, journal sleeves)
 elliptical or three-lobe bearings, preload 0.25 and 0.8, at 15, 30, 35, 45 and 60 Hz: the
 first critical speed, the Sommerfeld numbers, the orbits at bearing 1 (the paper's Figs.
 5 to 8) and the full-spectrum peaks of the linear and nonlinear models against the paper's
-Tables 1 to 4 (tests/data/viana2022_full_spectrum.csv); and, from the linear model only, the
+Tables 1 to 4 (stabkit/validation/data/viana2022_full_spectrum.csv); and, from the linear model only, the
 critical speed of the alternatives the paper leaves open and the settled +1x amplitude
 against speed, which explain the 35 Hz runs. Nothing is tuned.
 
-Used by ``python scripts/make_validation.py`` (``--only-lobed`` rewrites this section).
+Run by ``python scripts/make_validation.py`` (``--only-lobed`` rewrites this section).
 """
 
 from __future__ import annotations
@@ -20,8 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-DATA = ROOT / "tests" / "data" / "viana2022_full_spectrum.csv"
+from ..viana import first_critical, forward_1x, forward_modes, sommerfeld
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "viana2022_full_spectrum.csv"
 HEADING = "## The lobed-bearing rotor of Viana et al. (2022): orbits and full spectra"
 CASES = (("elliptical", 0.25, 1), ("elliptical", 0.8, 2), ("three_lobe", 0.25, 3),
          ("three_lobe", 0.8, 4))
@@ -64,10 +65,10 @@ def _model(variant: str, kind: str, preload: float, speed: float):
     speed : float
         Shaft speed [Hz].
     """
-    from stabkit.examples import viana2022
-    from stabkit.fe import FERotor
-    from stabkit.fe_films import TRANSIENT_GRID
-    from stabkit.transient import TransientModel
+    from ...examples import viana2022
+    from ...fe import FERotor
+    from ...fe_films import TRANSIENT_GRID
+    from ...transient import TransientModel
 
     if variant == "chosen":
         return viana2022.model(kind, preload, speed_hz=speed)
@@ -83,23 +84,16 @@ def _model(variant: str, kind: str, preload: float, speed: float):
                           viana2022.static_force(r), (viana2022.UNBALANCE,), TRANSIENT_GRID)
 
 
-def _forward_1x(model) -> tuple[float, float]:
-    """(-1x, +1x) amplitudes [m] of the settled linear orbit at bearing 1,
-    x + i y = X_+ e^{i w t} + X_- e^{-i w t} with x = Re(X e^{i w t}), y = Re(Y e^{i w t})."""
-    X, Y = model.harmonic_response()[NODE, :2]
-    return abs(X - 1j * Y) / 2, abs(X + 1j * Y) / 2
-
-
 def _run(args) -> dict:
     """One case at one speed, linear and nonlinear, started on the linear steady orbit
     (runs in a worker process)."""
-    from stabkit.progress import show_progress
+    from ...progress import show_progress
 
     show_progress(False)
     kind, preload, speed = args
     model = _model("chosen", kind, preload, speed)
     out = {"kind": kind, "preload": preload, "speed": speed,
-           "harmonic": dict(zip((-1, 1), _forward_1x(model), strict=True))}
+           "harmonic": dict(zip((-1, 1), forward_1x(model), strict=True))}
     for linear in (True, False):
         t0 = time.perf_counter()
         res = model.simulate(DURATION, linear=linear, start="harmonic")
@@ -113,27 +107,9 @@ def _run(args) -> dict:
     return out
 
 
-def _forward_modes(model) -> np.ndarray:
-    """(frequency [Hz], damping ratio [-]) of the lightly damped forward whirl modes, by
-    frequency, with the films' eight coefficients at the static equilibrium (the strongly
-    damped forward modes, damping ratios above 0.6 here, are the journals' rigid-body
-    motions in their films)."""
-    from stabkit.fe_modes import fe_rotor_modes
-
-    modes = fe_rotor_modes(model.rotor, model.speed, bearings=model.linear_bearings())
-    forward = np.array([(m.mode.damped_freq / (2 * np.pi), m.mode.damping_ratio)
-                        for m in modes.modes
-                        if m.mode.whirl == "forward" and m.mode.damping_ratio < 0.3])
-    return forward[np.argsort(forward[:, 0])]
-
-
 def _critical(variant: str, kind: str, preload: float) -> float:
-    """First forward critical speed [Hz]: the first lightly damped forward whirl frequency
-    (:func:`_forward_modes`, coefficients at each speed's equilibrium) equal to the speed."""
-    from scipy.optimize import brentq
-
-    return brentq(lambda f: _forward_modes(_model(variant, kind, preload, f))[0, 0] - f,
-                  15.0, 60.0, xtol=1e-3)
+    """First forward critical speed [Hz] of a rotor variant (:func:`first_critical`)."""
+    return first_critical(lambda f: _model(variant, kind, preload, f))
 
 
 def _linear(args) -> dict:
@@ -144,30 +120,20 @@ def _linear(args) -> dict:
     of :data:`PAPER_READING`); the chosen rotor's +1x amplitude over :data:`SWEEP`."""
     kind, preload = args
     out = {"kind": kind, "preload": preload, "sweep": np.array(
-        [_forward_1x(_model("chosen", kind, preload, f))[1] for f in SWEEP])}
+        [forward_1x(_model("chosen", kind, preload, f))[1] for f in SWEEP])}
     for variant in VARIANTS:
         crit = _critical(variant, kind, preload)
         same_ratio = crit * SPEEDS[2] / PAPER_CRITICAL
-        modes = _forward_modes(_model(variant, kind, preload, crit))
+        modes = forward_modes(_model(variant, kind, preload, crit))
         out[variant] = {"critical": crit, "modes": modes[modes[:, 0] < 1.2 * crit],
-                        "reading": [_forward_1x(_model(variant, kind, preload,
+                        "reading": [forward_1x(_model(variant, kind, preload,
                                                        crit * SPEEDS[2] / p))[1]
                                     for p in PAPER_READING],
-                        "at_35": _forward_1x(_model(variant, kind, preload, SPEEDS[2]))[1],
+                        "at_35": forward_1x(_model(variant, kind, preload, SPEEDS[2]))[1],
                         "same_ratio": same_ratio,
-                        "at_ratio": _forward_1x(_model(variant, kind, preload,
+                        "at_ratio": forward_1x(_model(variant, kind, preload,
                                                        same_ratio))[1]}
     return out
-
-
-def _sommerfeld(f: float) -> float:
-    """Sommerfeld number of bearing 1 of the chosen rotor on its elliptical bearings
-    (preload 0.25) at ``f`` Hz, under its static reaction [-]."""
-    from stabkit.examples import viana2022
-
-    model = _model("chosen", "elliptical", 0.25, f)
-    load = float(np.hypot(*model.equilibrium().force[NODE]))
-    return viana2022.bearing("elliptical", 0.25).sommerfeld(load, model.speed)
 
 
 def _fmt(v) -> str:
@@ -335,7 +301,8 @@ def section(figs_dir: Path, save) -> list[str]:
             f"bending mode; eight coefficients at each speed's equilibrium) equals the "
             f"speed: **{crit:.1f} Hz** (paper: about {PAPER_CRITICAL:g} Hz). "
             "Sommerfeld number S = mu N L D (R/c)^2 / W of bearing 1 under its static "
-            "reaction: " + ", ".join(f"{_sommerfeld(f):.3g} at {f:g} Hz" for f in (15.0, 60.0))
+            "reaction: " + ", ".join(f"{sommerfeld(f)['S']:.3g} at {f:g} Hz"
+                                     for f in (15.0, 60.0))
             + " (paper: from about 0.049 to 0.2 over 15 to 60 Hz).", ""]
     for kind, preload, table in CASES:
         name = f"{kind.replace('_', '-')} bearing, preload {preload:g}"
