@@ -1,0 +1,169 @@
+"""Every verifier fed a wrong input that it must reject.
+
+A check that passes a right answer proves little unless it also fails a wrong one: each
+certificate condition is broken on its own (the others left valid), and each iteration that
+reports convergence is stopped before it converges.
+"""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from stabkit import BearingGeometry, ConvergenceError
+from stabkit.film.compressible import GasFilmProblem
+from stabkit.film.incompressible import ReynoldsProblem, equilibrium
+from stabkit.optimize import design_support
+from stabkit.roots import polynomial_roots
+
+BOUNDS = ((0.01, 10.0), (0.1, 100.0))
+GROUPS = (0.1, (0.5, 0.05))           # M_b, (kappa, zeta_n): the reference case
+
+
+@pytest.fixture(scope="module")
+def damping_certificate():
+    res = design_support(*GROUPS, *BOUNDS)
+    assert res.status == "ok"
+    (cert,) = res.certificates
+    assert cert.kind == "damping" and cert.verify()
+    return cert, res.value
+
+
+@pytest.fixture(scope="module")
+def decay_certificate():
+    res = design_support(*GROUPS, *BOUNDS, objective="decay")
+    (cert,) = res.certificates
+    assert cert.kind == "decay" and cert.verify()
+    return cert, res.value
+
+
+def test_certificate_rejects_a_level_the_roots_do_not_reach(damping_certificate):
+    """The Lyapunov condition alone fails: a damping ratio above the least-stable root's
+    (the sector is too wide), with the Gram matrices and central polynomials untouched."""
+    cert, value = damping_certificate
+    wrong = dataclasses.replace(cert, level=0.5 * (value + 1.0))
+    m = wrong.margins()
+    assert m["gram"] > 0 and m["central_max_real"] < 0 and m["lyapunov"] < 0
+    assert not wrong.verify()
+
+
+def test_certificate_rejects_a_decay_rate_the_roots_do_not_reach(decay_certificate):
+    cert, value = decay_certificate
+    wrong = dataclasses.replace(cert, level=1.5 * value)
+    m = wrong.margins()
+    assert m["gram"] > 0 and m["central_max_real"] < 0 and m["lyapunov"] < 0
+    assert not wrong.verify()
+
+
+def test_certificate_rejects_an_indefinite_gram_matrix(damping_certificate):
+    """The Gram condition alone fails (Lyapunov matrices and central polynomials valid)."""
+    cert, _ = damping_certificate
+    wrong = dataclasses.replace(cert, gram=-cert.gram)
+    m = wrong.margins()
+    assert m["gram"] < 0 and m["central_max_real"] < 0 and m["lyapunov"] > 0
+    assert not wrong.verify()
+
+
+def test_certificate_rejects_an_unstable_central_polynomial(damping_certificate):
+    """Central polynomials mirrored to the right half-plane: d(-sigma)."""
+    cert, _ = damping_certificate
+    mirrored = cert.central * (-1.0) ** np.arange(cert.central.shape[1])
+    wrong = dataclasses.replace(cert, central=mirrored)
+    m = wrong.margins()
+    assert m["central_max_real"] > 0 and m["lyapunov"] > 0
+    assert not wrong.verify()
+
+
+def test_certificate_rejects_lyapunov_matrices_of_another_system(damping_certificate):
+    """The state matrix shifted right until it is unstable: the stored P cannot prove it."""
+    cert, _ = damping_certificate
+    shifted = [A + np.abs(np.linalg.eigvals(A).real).max() * np.eye(A.shape[0])
+               for A in cert.state_matrices]
+    wrong = dataclasses.replace(cert, state_matrices=shifted)
+    assert wrong.margins()["lyapunov"] < 0 and not wrong.verify()
+    negated = dataclasses.replace(cert, lyapunov=[[-P for P in Ps] for Ps in cert.lyapunov])
+    assert negated.margins()["lyapunov"] < 0 and not negated.verify()
+
+
+def test_design_stopped_early_is_not_ok():
+    res = design_support(*GROUPS, *BOUNDS, max_iter=1)
+    assert res.status == "stalled" and "limit" in res.message
+
+
+GROOVED = BearingGeometry.axial_groove(0.05, 0.1, 100e-6)
+
+
+def test_active_set_stopped_early_raises():
+    """A cavitating film does not settle in one active-set step."""
+    with pytest.raises(ConvergenceError, match="did not settle"):
+        ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6, max_iterations=1).solve(0.5, -0.5)
+
+
+def test_settled_film_satisfies_swift_stieber():
+    """The accepted solution: P >= 0 everywhere, P = 0 exactly on the cavitated set and
+    positive off it, with a complementarity residual at round-off."""
+    sol = ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6).solve(0.5, -0.5)
+    assert sol.cavitated.any() and (~sol.cavitated).any()
+    assert np.all(sol.pressure >= 0)
+    assert np.all(sol.pressure[sol.cavitated] == 0)
+    assert np.all(sol.pressure[~sol.cavitated] > 0)
+    assert sol.residual < 1e-12
+
+
+def test_equilibrium_stopped_early_raises():
+    problem = ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6)
+    with pytest.raises(ConvergenceError, match="did not converge"):
+        equilibrium(problem, (0.0, -1000.0), max_iterations=1)
+    eq = equilibrium(problem, (0.0, -1000.0))
+    assert eq.residual < 1e-10
+    np.testing.assert_allclose(eq.solution.force, [0.0, 1000.0], atol=1e-7)
+
+
+def test_gas_film_stopped_early_raises():
+    problem = GasFilmProblem(BearingGeometry.plain(0.012, 0.012, 6e-6), 1.85e-5,
+                             2 * np.pi * 1000, n_theta=36, n_z=6, max_iterations=1)
+    with pytest.raises(ConvergenceError, match="did not converge"):
+        problem.solve(0.5, -0.3)
+
+
+QUARTICS = np.array([[1.0, -10.0, 35.0, -50.0, 24.0],          # roots 1, 2, 3, 4
+                     [2.0, 1.0, 3.0, 0.5, 0.25],
+                     [1.0, 0.0, 5.0, 0.0, 4.0],                 # biquadratic: +-i, +-2i
+                     [1.0, 2 + 1j, 3.0, -1j, 0.5]])
+
+
+def sorted_roots(r):
+    return np.sort_complex(np.round(r, 12))
+
+
+def reference_roots():
+    return np.array([np.roots(c) for c in QUARTICS])
+
+
+def test_roots_every_check_failed_falls_back_to_eigenvalues():
+    """rtol = 0 rejects every closed-form root: all come from the companion matrix."""
+    r = polynomial_roots(QUARTICS, rtol=0.0)
+    for got, ref in zip(r, reference_roots(), strict=True):
+        np.testing.assert_allclose(sorted_roots(got), sorted_roots(ref), rtol=1e-10,
+                                   atol=1e-12)
+
+
+@pytest.mark.parametrize("newton_steps", [0, 1])
+def test_roots_closed_form_alone_is_accurate(newton_steps):
+    """rtol = inf accepts every finite closed-form root, so the fallback cannot hide an
+    error of Ferrari's formula: simple roots agree with numpy.roots to 1e-10."""
+    r = polynomial_roots(QUARTICS, rtol=np.inf, newton_steps=newton_steps)
+    for got, ref in zip(r, reference_roots(), strict=True):
+        np.testing.assert_allclose(sorted_roots(got), sorted_roots(ref), rtol=1e-10,
+                                   atol=1e-12)
+
+
+def test_roots_higher_degree_and_backward_error():
+    c = np.array([[1.0, -15.0, 85.0, -225.0, 274.0, -120.0]])      # roots 1..5
+    np.testing.assert_allclose(np.sort(polynomial_roots(c)[0].real), np.arange(1, 6),
+                               rtol=1e-10)
+    r = polynomial_roots(QUARTICS)
+    p = np.array([np.polyval(c, x) for c, x in zip(QUARTICS, r, strict=True)])
+    bound = np.array([np.polyval(np.abs(c), np.abs(x)) for c, x in zip(QUARTICS, r,
+                                                                         strict=True)])
+    assert np.all(np.abs(p) <= 1e-10 * bound)
