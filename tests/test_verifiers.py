@@ -129,7 +129,10 @@ def test_gas_film_stopped_early_raises():
 QUARTICS = np.array([[1.0, -10.0, 35.0, -50.0, 24.0],          # roots 1, 2, 3, 4
                      [2.0, 1.0, 3.0, 0.5, 0.25],
                      [1.0, 0.0, 5.0, 0.0, 4.0],                 # biquadratic: +-i, +-2i
-                     [1.0, 2 + 1j, 3.0, -1j, 0.5]])
+                     [1.0, 2 + 1j, 3.0, -1j, 0.5],
+                     # resolvent cubic with P = 0: one of Cardano's two cube roots is 0
+                     [1.0, 0.0, 6.0, 1.0, -3.0],
+                     [1.0, 0.0, 3.0, 0.0, -0.75]])
 
 
 def sorted_roots(r):
@@ -167,3 +170,37 @@ def test_roots_higher_degree_and_backward_error():
     bound = np.array([np.polyval(np.abs(c), np.abs(x)) for c, x in zip(QUARTICS, r,
                                                                          strict=True)])
     assert np.all(np.abs(p) <= 1e-10 * bound)
+
+
+def spread_quartics(n=2000):
+    """Monic quartics with normal coefficients scaled over six decades (seeded)."""
+    rng = np.random.default_rng(0)
+    scale = 10 ** rng.uniform(-3, 3, (n, 4))
+    return np.hstack([np.ones((n, 1)), rng.normal(size=(n, 4)) * scale])
+
+
+def backward_error(c, x):
+    """max over the roots of |p(r)| / sum |c_k| |r|^k."""
+    p = np.array([np.polyval(ci, xi) for ci, xi in zip(c, x, strict=True)])
+    b = np.array([np.polyval(np.abs(ci), np.abs(xi)) for ci, xi in zip(c, x, strict=True)])
+    return (np.abs(p) / b).max(axis=1)
+
+
+def test_roots_meet_their_backward_error_bound():
+    """The documented guarantee: every returned root has backward error <= rtol, also for
+    coefficients spread so widely that the closed form alone misses by up to 1e-2."""
+    c = spread_quartics()
+    assert backward_error(c, polynomial_roots(c, rtol=np.inf, newton_steps=0)).max() > 1e-4
+    assert backward_error(c, polynomial_roots(c)).max() <= 1e-10
+
+
+def test_one_newton_step_reaches_round_off():
+    """From closed-form roots with backward error 1e-13 to 1e-9, one Newton step (quadratic
+    convergence) leaves only the round-off of evaluating the quartic, n eps = 8.9e-16
+    (Horner, degree n = 4)."""
+    c = spread_quartics()
+    e0 = backward_error(c, polynomial_roots(c, rtol=np.inf, newton_steps=0))
+    hard = c[(e0 > 1e-13) & (e0 < 1e-9)]
+    assert len(hard) > 100
+    e1 = backward_error(hard, polynomial_roots(hard, rtol=np.inf, newton_steps=1))
+    assert e1.max() <= 4 * np.finfo(float).eps
