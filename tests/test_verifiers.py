@@ -10,10 +10,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from stabkit import BearingGeometry, ConvergenceError
+from stabkit import BearingGeometry, ConvergenceError, FilmCoefficients, RotorBearingSystem
 from stabkit.film.compressible import GasFilmProblem
 from stabkit.film.incompressible import ReynoldsProblem, equilibrium
-from stabkit.optimize import design_support
+from stabkit.optimize import Certificate, design_support, design_support_si
 from stabkit.roots import polynomial_roots
 
 BOUNDS = ((0.01, 10.0), (0.1, 100.0))
@@ -83,6 +83,61 @@ def test_certificate_rejects_lyapunov_matrices_of_another_system(damping_certifi
     assert wrong.margins()["lyapunov"] < 0 and not wrong.verify()
     negated = dataclasses.replace(cert, lyapunov=[[-P for P in Ps] for Ps in cert.lyapunov])
     assert negated.margins()["lyapunov"] < 0 and not negated.verify()
+
+
+@pytest.fixture(scope="module", params=["damping", "decay"])
+def si_certificate(request):
+    """A certificate of a physical model: time unit omega_0 in rad/s, not 1."""
+    film = FilmCoefficients.isotropic(0.472e6, 0.077e6, 3.0)
+    system = RotorBearingSystem(3.335e-3, film, 0.74e-3, 0.04e6, 17.0)
+    res = design_support_si(system, (1e3, 1e6), (0.1, 300.0), objective=request.param)
+    (cert,) = res.certificates
+    assert cert.time_scale > 100 and cert.verify()
+    return cert, res.value
+
+
+def test_si_certificate_rejects_a_level_the_roots_do_not_reach(si_certificate):
+    """A damping ratio or decay rate [1/s] above the design's: with the level converted to
+    the model's time unit the Lyapunov condition fails."""
+    cert, value = si_certificate
+    wrong = dataclasses.replace(cert, level=0.5 * (value + 1.0) if cert.kind == "damping"
+                                else 1.5 * value)
+    assert wrong.margins()["lyapunov"] < 0 and not wrong.verify()
+
+
+def test_margins_are_the_documented_quantities(damping_certificate):
+    """central_max_real is the largest real part of the central polynomials' roots; the
+    Lyapunov margin is relative (unchanged when every P is scaled); the Gram matrices are
+    matched to the coefficients before their eigenvalues are taken, so that a change of
+    the centre entries of the anti-diagonals (which only moves the Hankel sums) is undone."""
+    cert, _ = damping_certificate
+    m = cert.margins()
+    roots = [np.polynomial.polynomial.polyroots(d) for d in cert.central]
+    assert m["central_max_real"] == pytest.approx(max(r.real.max() for r in roots),
+                                                  rel=1e-9)
+    for scale in (1e-6, 1e6):
+        scaled = dataclasses.replace(cert, lyapunov=[[scale * P for P in Ps]
+                                                     for Ps in cert.lyapunov])
+        assert scaled.margins()["lyapunov"] == pytest.approx(m["lyapunov"], rel=1e-6)
+    n = cert.gram.shape[-1]
+    centres = np.eye(n) + np.eye(n, k=1) + np.eye(n, k=-1)
+    moved = dataclasses.replace(cert, gram=cert.gram + np.abs(cert.gram).max() * centres)
+    assert moved.margins()["gram"] == pytest.approx(m["gram"], rel=1e-6)
+
+
+@pytest.mark.parametrize("margins, ok", [
+    ({"gram": 1e-9, "central_max_real": -1e-3, "lyapunov": 1e-9}, True),
+    ({"gram": 1e-12, "central_max_real": -1e-3, "lyapunov": 1e-9}, False),
+    ({"gram": 1e-9, "central_max_real": 0.0, "lyapunov": 1e-9}, False),
+    ({"gram": 1e-9, "central_max_real": 0.5, "lyapunov": 1e-9}, False),
+    ({"gram": 1e-9, "central_max_real": -1e-3, "lyapunov": 1e-12}, False),
+])
+def test_verify_decision_rule(damping_certificate, margins, ok, monkeypatch):
+    """Positive definite means a relative margin above 1e-12, Hurwitz a largest real part
+    below 0 (strictly, both)."""
+    cert, _ = damping_certificate
+    monkeypatch.setattr(Certificate, "margins", lambda self: margins)
+    assert cert.verify() is ok
 
 
 def test_design_stopped_early_is_not_ok():
