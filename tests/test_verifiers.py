@@ -149,9 +149,27 @@ GROOVED = BearingGeometry.axial_groove(0.05, 0.1, 100e-6)
 
 
 def test_active_set_stopped_early_raises():
-    """A cavitating film does not settle in one active-set step."""
-    with pytest.raises(ConvergenceError, match="did not settle"):
-        ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6, max_iterations=1).solve(0.5, -0.5)
+    """A cavitating film settles in k active-set steps: a limit of k is enough, k - 1 is
+    not, and the error carries the iteration count and the last iterate."""
+    settled = ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6).solve(0.5, -0.5)
+    k = settled.iterations
+    assert k > 1
+    assert ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6, max_iterations=k).solve(
+        0.5, -0.5).iterations == k
+    with pytest.raises(ConvergenceError, match="Swift-Stieber active-set iteration did "
+                       "not settle") as err:
+        ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6, max_iterations=k - 1).solve(0.5, -0.5)
+    assert err.value.iterations == k - 1 and err.value.residual > 0
+    assert err.value.last_iterate.shape == (settled.pressure.size,)
+
+
+def test_active_set_ignores_a_start_of_another_size():
+    """A cavitated set from another grid is no start: the solve begins from none."""
+    problem = ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6)
+    cold = problem.solve(0.5, -0.5)
+    other = problem.solve(0.5, -0.5, active=np.zeros(10, bool))
+    np.testing.assert_array_equal(other.pressure, cold.pressure)
+    assert other.iterations == cold.iterations
 
 
 def test_settled_film_satisfies_swift_stieber():
