@@ -55,3 +55,21 @@ def test_film_boundary_placement_is_warning_free(e):
         warnings.simplefilter("error")
         sol, K, _ = coefficients_at(problem, *e)
     assert sol.cavitated.any() and np.all(np.isfinite(K))
+
+
+def test_gas_film_at_a_vanishing_bearing_number_is_the_incompressible_film():
+    """As Lambda -> 0 the gas film's gauge pressure is the incompressible full film
+    (pressure far above cavitation: ambient ends at p_a); the difference is the
+    compressibility, of order (p - p_a) / p_a ~ Lambda P = 1e-4 here, so within 1e-3. At
+    this Lambda the cell Peclet number (6e-5) takes the series branch of the exponential
+    fitting."""
+    from stabkit.film.compressible import GasFilmProblem
+
+    g = BearingGeometry.plain(0.012, 0.012, 6e-6)
+    gas = GasFilmProblem(g, 1.85e-5, 0.3, n_theta=36, n_z=6)
+    assert gas.bearing_number * 2 * np.pi / 36 < 1e-4
+    oil = ReynoldsProblem(g, 1.85e-5, 0.3, 36, 6, end_pressure=gas.ambient_pressure)
+    e = (0.3, -0.2)
+    incompressible = oil.solve(*e)
+    assert not incompressible.cavitated.any()
+    np.testing.assert_allclose(gas.solve(*e).force, incompressible.force, rtol=1e-3)
