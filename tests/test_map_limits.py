@@ -6,6 +6,8 @@ stay on the box, and its value must be the least-stable damping there (python-co
 poles).
 """
 
+import time
+
 import numpy as np
 import pytest
 
@@ -115,3 +117,32 @@ def test_range_errors_name_the_axis():
         iso_damping_map_si(system, k_e=(-1.0, 5.0))
     with pytest.raises(InputError, match="C_e range"):
         iso_damping_map_si(system, c_e=(5.0, 1.0))
+
+
+def test_symmetric_cross_coupling_is_not_isotropic():
+    """Equal direct terms but k_xy = +k_yx: no whirl-coordinate reduction exists (that
+    needs k_xy = -k_yx as well); the map takes the 8x8 eigenvalues and equals the poles."""
+    film = FilmCoefficients([[0.5e6, 0.08e6], [0.08e6, 0.5e6]], [[3.0, 0.0], [0.0, 3.0]])
+    system = RotorBearingSystem(3.3e-3, film, 0.7e-3, 0.04e6, 17.0)
+    model = AffineSupportModel.from_system(system)
+    assert not model.isotropic
+    assert model.state_labels == list(system.model().state_labels)
+    imap = iso_damping_map_si(system, (1e3, 1e6), (0.1, 300.0), points=(6, 5))
+    assert "8x8" in imap.method
+    for i, j in ((0, 0), (4, 5), (2, 3)):
+        ref = poles_damping(system.with_support(imap.k_e[j], imap.c_e[i]))
+        assert imap.zeta[i, j] == pytest.approx(ref, abs=1e-10)
+
+
+def test_dimensional_optimum_is_the_damping_there():
+    """The refined optimum of a physical map (k_ii, c_ii not 1) is the python-control
+    damping at its support; the method and the wall time are reported."""
+    film = FilmCoefficients.isotropic(0.472e6, 0.077e6, 3.0)
+    system = RotorBearingSystem(3.335e-3, film, 0.74e-3, 0.04e6, 17.0)
+    t0 = time.perf_counter()
+    imap = iso_damping_map_si(system, points=(30, 30))
+    wall = time.perf_counter() - t0
+    assert "quartic" in imap.method and 0 <= imap.elapsed <= wall
+    K, C, z = imap.optimum
+    ref = poles_damping(system.with_support(K * film.k_direct, C * film.c_direct))
+    assert z == pytest.approx(ref, abs=1e-10)
