@@ -96,6 +96,7 @@ def test_elastomer_fit_is_as_documented():
     rates = np.geomspace(lo / 10, hi * 10, int(np.ceil(3 * 4)) + 1)
     assert model.poles.size >= 1
     assert np.all(np.min(np.abs(model.poles[:, None] / rates[None, :] - 1), axis=1) < 1e-12)
+    assert np.any((model.poles > lo) & (model.poles < hi))      # rates inside the band
     assert np.all(model.A[:, 0, 0] > 0) and model.A0[0, 0] >= 0        # passive
     Z = model(model.frequencies)
     assert Z.shape == (24, 2, 2)
@@ -108,6 +109,7 @@ def test_elastomer_fit_is_as_documented():
 
 def test_elastomer_fit_range_limits():
     ring = Elastomer(1e5, 0.1)
+    assert ring.state_space_model((0.5, 0.9)).frequencies[0] == pytest.approx(0.5)
     for rng in ((0.0, 10.0), (10.0, 10.0), (10.0, 1.0), (np.nan, 10.0)):
         with pytest.raises(InputError, match="frequency range"):
             ring.state_space_model(rng)
@@ -125,3 +127,21 @@ def test_hardware_stiffness_must_be_a_positive_number():
         SupportHardware({}, d, {})
     with pytest.raises(InputError, match="damper must be a SqueezeFilmDamper"):
         SupportHardware({"ok": 1e5}, None, {})
+
+
+def test_messages_name_the_input():
+    with pytest.raises(InputError, match="damper radius must be a finite positive number"):
+        damper(radius="wide")
+    with pytest.raises(InputError, match="damper oil must be a stabkit.fluids.Oil"):
+        damper(oil=0.02)
+    with pytest.raises(InputError, match="damper eccentricity ratio must be in"):
+        damper().short_damping("centred")
+    with pytest.raises(InputError, match="an elastomer table needs frequencies, "
+                       "stiffness_table and loss_table together"):
+        Elastomer(1e5, frequencies=(1.0, 2.0))
+    with pytest.raises(InputError, match="elastomer table must have increasing positive "
+                       "frequencies and positive stiffness, non-negative loss factors"):
+        Elastomer(1e5, frequencies=(2.0, 1.0), stiffness_table=(1.0, 1.0),
+                  loss_table=(0.0, 0.0))
+    with pytest.raises(InputError, match="support hardware needs at least one stiffness"):
+        SupportHardware({}, damper(), {})
