@@ -163,6 +163,14 @@ def test_active_set_stopped_early_raises():
     assert err.value.last_iterate.shape == (settled.pressure.size,)
 
 
+def test_full_film_settles_in_one_active_set_step():
+    """With the groove pressure far above the film's own, nothing cavitates: the first
+    solve is already the answer, one iteration."""
+    g = BearingGeometry.axial_groove(0.05, 0.1, 100e-6, supply_pressure=1e8)
+    sol = ReynoldsProblem(g, 0.02, 100.0, 36, 6).solve(0.3, -0.3)
+    assert not sol.cavitated.any() and sol.iterations == 1
+
+
 def test_active_set_ignores_a_start_of_another_size():
     """A cavitated set from another grid is no start: the solve begins from none."""
     problem = ReynoldsProblem(GROOVED, 0.02, 100.0, 36, 6)
