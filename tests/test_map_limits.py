@@ -135,8 +135,9 @@ def test_symmetric_cross_coupling_is_not_isotropic():
 
 
 def test_dimensional_optimum_is_the_damping_there():
-    """The refined optimum of a physical map (k_ii, c_ii not 1) is the python-control
-    damping at its support; the method and the wall time are reported."""
+    """The refined optimum of a physical map (k_ii, c_ii not 1) improves on the grid and
+    is the python-control damping at its support; the method and the wall time are
+    reported."""
     film = FilmCoefficients.isotropic(0.472e6, 0.077e6, 3.0)
     system = RotorBearingSystem(3.335e-3, film, 0.74e-3, 0.04e6, 17.0)
     t0 = time.perf_counter()
@@ -144,5 +145,6 @@ def test_dimensional_optimum_is_the_damping_there():
     wall = time.perf_counter() - t0
     assert "quartic" in imap.method and 0 <= imap.elapsed <= wall
     K, C, z = imap.optimum
+    assert z > imap.grid_optimum[2]              # the search refines a 30 x 30 grid
     ref = poles_damping(system.with_support(K * film.k_direct, C * film.c_direct))
     assert z == pytest.approx(ref, abs=1e-10)
