@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from stabkit import DimensionlessGroups, FilmCoefficients, InputError, RotorBearingSystem
-from stabkit.maps import AffineSupportModel, iso_damping_map, iso_damping_map_si
+from stabkit.maps import iso_damping_map, iso_damping_map_si
+from stabkit.models import AffineSupportModel
 from stabkit.stability import damping_ratio
 
 from helpers import match
