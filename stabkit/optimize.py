@@ -210,7 +210,16 @@ class Certificate:
 
     def verify(self) -> bool:
         """True when every Gram and Lyapunov matrix is positive definite (relative margin
-        above 1e-12) and every central polynomial is Hurwitz (see :meth:`margins`)."""
+        above 1e-12) and every central polynomial is Hurwitz (see :meth:`margins`).
+
+        A certificate with neither Gram matrices (and their central polynomials) nor
+        Lyapunov matrices proves nothing, and a damping ratio above 1 is reached by no
+        root: both are False."""
+        polynomial = np.size(self.gram) > 0 and np.size(self.central) > 0
+        if not polynomial and not any(len(Ps) for Ps in self.lyapunov):
+            return False
+        if self.kind == "damping" and not -1.0 <= self.level <= 1.0:
+            return False
         m = self.margins()
         return bool(m["gram"] > _GRAM_MIN and m["central_max_real"] < 0
                     and m["lyapunov"] > _GRAM_MIN)

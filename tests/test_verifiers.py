@@ -47,6 +47,21 @@ def test_certificate_rejects_a_level_the_roots_do_not_reach(damping_certificate)
     assert not wrong.verify()
 
 
+def test_certificate_without_matrices_proves_nothing(damping_certificate):
+    """Empty Gram matrices and central polynomials would make every margin vacuous."""
+    cert, _ = damping_certificate
+    empty = dataclasses.replace(cert, gram=cert.gram[:0], central=cert.central[:0],
+                                region_polynomials=cert.region_polynomials[:0],
+                                lyapunov=[], state_matrices=[], state_scaling=[])
+    assert not empty.verify()
+
+
+def test_certificate_of_a_damping_ratio_above_one_is_false(damping_certificate):
+    """No root has a damping ratio above 1: the verifier says False, it does not raise."""
+    cert, _ = damping_certificate
+    assert not dataclasses.replace(cert, level=1.5).verify()
+
+
 def test_certificate_rejects_a_decay_rate_the_roots_do_not_reach(decay_certificate):
     cert, value = decay_certificate
     wrong = dataclasses.replace(cert, level=1.5 * value)

@@ -633,13 +633,12 @@ class _State:
                                                      -1.0),
                                      m.face_distance[m.west[lc]][:, None],
                                      m.face_distance[inner][:, None],
-                                     ~cav[lc] & cav[rc], quadratic=True)
+                                     ~cav[lc] & cav[rc])
         # reformation: left cavitated, right pressurised
         far = m.face_right[m.east[rc]]
         ref = _wall_ratio(P[rc], np.where(far[:, None] >= 0, P[np.maximum(far, 0)], -1.0),
                           m.face_distance[m.east[rc]][:, None],
-                          m.face_distance[inner][:, None], cav[lc] & ~cav[rc],
-                          quadratic=True)
+                          m.face_distance[inner][:, None], cav[lc] & ~cav[rc])
         ratio_t[inner] = np.where(cav[lc] & ~cav[rc], ref, ratio_t[inner])
         # axial faces between j and j + 1 (ruptures both ways)
         ratio_z = np.ones((m.n_theta, m.n_z - 1))
@@ -647,10 +646,10 @@ class _State:
         if m.n_z > 2:
             lo = ~cav[:, 1:-1] & cav[:, 2:]          # j pressurised, j + 1 cavitated
             ratio_z[:, 1:] = _wall_ratio(P[:, 1:-1], P[:, :-2], dz[None, :-1],
-                                         dz[None, 1:], lo, quadratic=True)
+                                         dz[None, 1:], lo)
             hi = cav[:, :-2] & ~cav[:, 1:-1]         # j cavitated, j + 1 pressurised
             ratio_z[:, :-1] = np.where(hi, _wall_ratio(P[:, 1:-1], P[:, 2:], dz[None, 1:],
-                                                       dz[None, :-1], hi, quadratic=True),
+                                                       dz[None, :-1], hi),
                                        ratio_z[:, :-1])
         return ratio_t, ratio_z
 
@@ -722,20 +721,19 @@ class _State:
         return K, C
 
 
-def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndarray,
-                quadratic: bool) -> np.ndarray:
-    """delta / d for a film boundary beyond a pressurised cell (see _boundary_ratios).
+def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndarray
+                ) -> np.ndarray:
+    """delta / d for a film boundary beyond a pressurised cell (see _boundary_ratios), the
+    pressure taken quadratic in the distance to the boundary (zero pressure and zero
+    gradient there).
 
     near, far: pressures of the pressurised cell and of the one behind it (a negative far
     value means there is none); spacing: distance between those two; delta: distance to the
     cavitated cell; rows: where the boundary lies.
     """
     with np.errstate(divide="ignore", invalid="ignore"):
-        if quadratic:
-            d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
-                                                          - np.sqrt(np.maximum(near, 0)))
-        else:
-            d = spacing * near / (far - near)
+        d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
+                                                      - np.sqrt(np.maximum(near, 0)))
     ok = rows & np.isfinite(d) & (far > near) & (near > 0)
     d = np.clip(np.where(ok, d, delta), 0.05 * delta, delta)
     return np.where(ok, delta / d, 1.0)
