@@ -1,4 +1,4 @@
-"""Write docs/design-file.md, the reference of the design file, from stabkit.design.SCHEMA.
+"""Write docs/design-file.md, the reference of the design file, from stabkit.schema.SCHEMA.
 
 Usage: ``python scripts/make_design_reference.py [output]`` (default ``docs/design-file.md``
 next to this script's repository).
@@ -169,7 +169,7 @@ def reference() -> str:
     lines = [
         "# The design file",
         "",
-        "<!-- Written by scripts/make_design_reference.py from stabkit.design.SCHEMA; "
+        "<!-- Written by scripts/make_design_reference.py from stabkit.schema.SCHEMA; "
         "edit the schema, not this file. -->",
         "",
         "A design file is TOML. Physical values are strings with a unit, such as "
@@ -204,7 +204,7 @@ def reference() -> str:
         "numbered from 1). Its oil film is solved under the mean bearing load, half the "
         "rotor's weight and disk forces, which the point-mass analyses use with half its "
         "mass; a `[nonlinear_check]` integrates the whole rotor in time on the nonlinear "
-        "films (`Design.transient_model`), each bearing under its own reaction.",
+        "films (`Study.transient_model`), each bearing under its own reaction.",
         "",
     ]
     for section in SECTIONS:

@@ -4,7 +4,7 @@ against one support parameter.
 * :func:`campbell_diagram`: damped frequency of every rotor and bush mode against speed, with
   the damping ratio or logarithmic decrement as colour, and the root locus against speed.
 * :func:`support_root_locus`: the eigenvalues against the support stiffness or damping, on
-  the affine structure A0 + k_e A1 + c_e A2 of :class:`~stabkit.maps.AffineSupportModel`
+  the affine structure A0 + k_e A1 + c_e A2 of :class:`~stabkit.models.AffineSupportModel`
   (one python-control build for the whole sweep). python-control's own root locus varies
   a feedback gain of a single-input system; these loci use its data object
   (:class:`control.PoleZeroData`) and its pole-zero axes instead.

@@ -128,7 +128,7 @@ class NonlinearCheckSettings:
         Node whose orbit is shown (from 0).
     grid : (int, int) or None
         Film grid of the transient (cells around the circumference, over half the length);
-        None for the transient's own, :data:`stabkit.transient.TRANSIENT_GRID`.
+        None for the transient's own, :data:`stabkit.fe_films.TRANSIENT_GRID`.
     """
 
     speeds: tuple[float, ...]

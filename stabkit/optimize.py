@@ -5,7 +5,7 @@ degree-4 characteristic polynomial with complex coefficients
 
     p(s) = p0(s) + k_e p1(s) + c_e p2(s),
 
-affine in the support parameters (:class:`stabkit.maps.AffineSupportModel`). The design
+affine in the support parameters (:class:`stabkit.models.AffineSupportModel`). The design
 maximises, over a box of (k_e, c_e), either the guaranteed decay rate min(-Re s) or the
 least-stable damping ratio min(-Re s / |s|), for one operating point or the worst of several.
 

@@ -572,7 +572,7 @@ SCHEMA: tuple[Field, ...] = (
           "from 1 like shaft.bearing_nodes; default the first bearing node", example=3),
     Field("nonlinear_check", "grid", "integer", "finite-volume cells of the films in the "
           "transient [around the circumference, over half the length], at least 12 around; "
-          "left out, the grid of the transient, stabkit.transient.TRANSIENT_GRID",
+          "left out, the grid of the transient, stabkit.fe_films.TRANSIENT_GRID",
           example=[48, 6], minimum=2, maximum=1000, shape=INTEGER_PAIR),
     *(Field("rules", rule, "severity", description, example="advice")
       for rule, description in _RULE_DESCRIPTIONS.items()),

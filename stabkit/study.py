@@ -378,7 +378,7 @@ class Study:
             Shaft speed [rad/s].
         grid : (int, int), optional
             Film grid of the transient; by default ``nonlinear_check.grid``, or
-            :data:`~stabkit.transient.TRANSIENT_GRID`.
+            :data:`~stabkit.fe_films.TRANSIENT_GRID`.
 
         Returns
         -------
