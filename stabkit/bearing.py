@@ -29,6 +29,7 @@ from .film.impedance import RationalImpedance, fit_impedance
 from .film.incompressible import (Equilibrium, FilmSolution, ReynoldsProblem,
                                   load_vector, coefficients_at, equilibrium, newton_journal)
 from .fluids import Gas, Oil
+from .limits import check_film_grid
 from .progress import progress
 
 __all__ = ["JournalBearing", "CoefficientTable", "FrequencyTable"]
@@ -252,6 +253,9 @@ class JournalBearing:
     turbulence: bool = False
     ambient_pressure: float = 101325.0
     _problems: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        check_film_grid("grid", self.grid)
 
     @property
     def is_gas(self) -> bool:

@@ -35,6 +35,7 @@ from .fe import Disk, FERotor, Material, Shaft, Unbalance
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .fluids import Gas, Oil
+from .limits import check_film_grid
 from .schema import (GASES, GROOVED_TYPES, LIMIT_NAMES, LOBED_TYPES, RULE_NAMES,
                      check_sections, field_values, fields_of, raw_value)
 from .units import format_quantity, quote
@@ -518,6 +519,8 @@ def _nonlinear(values: dict[str, Any], data: dict, n_nodes: int, first_bearing: 
 
     speeds, duration, revolutions, grid = (v(key) for key in ("speeds", "duration",
                                                               "revolutions", "grid"))
+    if grid is not None:
+        check_film_grid("nonlinear_check.grid", grid)
     if grid is not None and grid[0] < 12:
         raise InputError(f"nonlinear_check.grid[0]: {grid[0]} is out of range; expected at "
                          f"least 12 cells around the circumference.")
@@ -539,6 +542,8 @@ def _bearing_spec(values: dict[str, Any], variants: dict[str, str | None], data:
     """The bearing of [bearing] and [lubricant]: its bore, lubricant and grid checked."""
     kind = variants["bearing"]
     grid = values["bearing.grid"]
+    if grid is not None:
+        check_film_grid("bearing.grid", grid)
     if grid is not None and grid[0] < 8:
         raise InputError(f"bearing.grid[0]: {grid[0]} is out of range; expected at least 8 "
                          f"cells around the circumference.")

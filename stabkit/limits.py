@@ -7,7 +7,8 @@ import numpy as np
 
 from .errors import InputError, matrix2
 
-__all__ = ["MAX_SUPPORT_STIFFNESS", "support_stiffness_matrix"]
+__all__ = ["MAX_FILM_MEMORY", "MAX_GRID_CELLS", "MAX_SUPPORT_STIFFNESS", "check_film_grid", "film_memory",
+           "support_stiffness_matrix"]
 
 #: Stiffest support accepted [N/m]: a 100 mm steel cube in compression, E A / L = 2e10 N/m,
 #: is five times softer; anything stiffer is a rigid mount (leave the bush out).
@@ -29,3 +30,56 @@ def support_stiffness_matrix(value) -> np.ndarray:
                          f"physical support (at most {MAX_SUPPORT_STIFFNESS:.0e} N/m); for a "
                          "rigid mount leave out the bush and support.")
     return k
+
+
+#: Most cells of a film grid in one direction (around the circumference, or over half the
+#: length) that a design file may ask for.
+MAX_GRID_CELLS = 1000
+
+#: Largest estimated memory of one film solve [bytes] (:func:`film_memory`): 2 GiB, so that a
+#: design runs on an ordinary workstation; a larger grid is refused before it is solved.
+MAX_FILM_MEMORY = 2 * 2 ** 30
+
+
+def film_memory(grid) -> float:
+    """Estimated peak memory of a film solve on ``grid`` [bytes].
+
+    The film's matrix has n_theta n_z unknowns and a band of 2 n_z + 1 (the zig-zag order
+    of the oil film, the reverse Cuthill-McKee order of the gas film); a solve holds about
+    six such bands of doubles (factors, right-hand sides, the perturbation): measured 3.6 to
+    5.6 times one band for oil and gas films of 5,000 to 80,000 cells.
+
+    Parameters
+    ----------
+    grid : (int, int)
+        Cells around the circumference and over half the length.
+    """
+    n_theta, n_z = (int(n) for n in grid)
+    return 6.0 * 8.0 * n_theta * n_z * (2 * n_z + 1)
+
+
+def check_film_grid(name: str, grid) -> None:
+    """Refuse a film grid whose solve would need more than :data:`MAX_FILM_MEMORY`.
+
+    Parameters
+    ----------
+    name : str
+        The grid's field, for the message (e.g. "bearing.grid").
+    grid : (int, int)
+        Cells around the circumference and over half the length.
+
+    Raises
+    ------
+    InputError
+        Naming the field, the memory needed and a grid of the same n_theta that fits.
+    """
+    need = film_memory(grid)
+    if need <= MAX_FILM_MEMORY:
+        return
+    n_theta, n_z = (int(n) for n in grid)
+    fit = n_z
+    while fit > 1 and film_memory((n_theta, fit)) > MAX_FILM_MEMORY:
+        fit = int(fit * 0.9)
+    raise InputError(f"{name}: [{n_theta}, {n_z}] needs about {need / 2 ** 30:.3g} GiB for one "
+                     f"film solve, more than the {MAX_FILM_MEMORY / 2 ** 30:g} GiB allowed; "
+                     f"expected a smaller grid, e.g. [{n_theta}, {fit}].")

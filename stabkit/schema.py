@@ -25,7 +25,7 @@ import numpy as np
 
 from .errors import InputError
 from .fluids import ISO_VG_GRADES, Gas
-from .limits import MAX_SUPPORT_STIFFNESS
+from .limits import MAX_GRID_CELLS, MAX_SUPPORT_STIFFNESS
 from .units import KINDS, Kind, format_quantity, parse_quantity, quote
 
 __all__ = ["Field", "Section", "SECTIONS", "SCHEMA", "RULE_NAMES", "LIMIT_NAMES",
@@ -513,9 +513,10 @@ SCHEMA: tuple[Field, ...] = (
           default="0 bar", example="0 bar", minimum=0.0, unit="bar",
           only=GROOVED_TYPES + LOBED_TYPES),
     Field("bearing", "grid", "integer", "finite-volume cells [around the circumference, "
-          "over half the length], at least 8 around; left out, the default grid of "
-          "stabkit.bearing.JournalBearing", example=[72, 12], minimum=2, maximum=1000,
-          shape=INTEGER_PAIR),
+          "over half the length], at least 8 around, and a film solve of at most 2 GiB "
+          "(about 48 n_theta n_z (2 n_z + 1) bytes, stabkit.limits.film_memory); left "
+          "out, the default grid of stabkit.bearing.JournalBearing", example=[72, 12],
+          minimum=2, maximum=MAX_GRID_CELLS, shape=INTEGER_PAIR),
     Field("lubricant", "viscosity", "dynamic_viscosity", "dynamic viscosity mu at the film "
           "temperature [mPa s]", required=True, example="27.622 mPa s", form="dynamic",
           **_POSITIVE),
@@ -571,9 +572,11 @@ SCHEMA: tuple[Field, ...] = (
     Field("nonlinear_check", "node", "integer", "the node whose orbit is shown, numbered "
           "from 1 like shaft.bearing_nodes; default the first bearing node", example=3),
     Field("nonlinear_check", "grid", "integer", "finite-volume cells of the films in the "
-          "transient [around the circumference, over half the length], at least 12 around; "
+          "transient [around the circumference, over half the length], at least 12 around "
+          "and a film solve of at most 2 GiB (stabkit.limits.film_memory); "
           "left out, the grid of the transient, stabkit.fe_films.TRANSIENT_GRID",
-          example=[48, 6], minimum=2, maximum=1000, shape=INTEGER_PAIR),
+          example=[48, 6], minimum=2, maximum=MAX_GRID_CELLS,
+          shape=INTEGER_PAIR),
     *(Field("rules", rule, "severity", description, example="advice")
       for rule, description in _RULE_DESCRIPTIONS.items()),
     Field("rules", "bush_mass_ratio_max", "dimensionless", "largest bush mass ratio M_b "

@@ -76,7 +76,7 @@ def test_bad_gas_inputs():
         GasFilmProblem(g, MU_AIR, 1000.0, ambient_pressure=0.0)
     with pytest.raises(InputError, match="viscosity"):
         GasFilmProblem(g, 0.0, 1000.0)
-    with pytest.raises(InputError, match="too high for a grid.*n_theta >="):
+    with pytest.raises(InputError, match="too high for a grid.*beyond what the solver resolves"):
         GasFilmProblem(g, MU_AIR, 2e7, n_theta=36).solve(0.0, 0.0)
 
 

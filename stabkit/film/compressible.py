@@ -48,6 +48,7 @@ from scipy.linalg import get_lapack_funcs
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..errors import ConvergenceError, InputError
+from ..limits import MAX_GRID_CELLS
 from .geometry import BearingGeometry
 from ..threads import one_blas_thread
 from .incompressible import FilmForce
@@ -215,10 +216,16 @@ class GasFilmProblem:
             self._mesh = build_mesh(self.geometry, self.n_theta, self.n_z)
             peclet = self.bearing_number * self._mesh.dtheta.max()
             if peclet > 8:
+                needed = int(np.ceil(self.bearing_number * 2 * np.pi / 4))
+                advice = (f"use n_theta >= {needed}" if needed <= MAX_GRID_CELLS else
+                          f"it needs {needed} cells around, more than the {MAX_GRID_CELLS} a "
+                          f"grid may have: the film is beyond what the solver resolves "
+                          f"(a lower speed, a larger clearance or a smaller bore lowers "
+                          f"the bearing number)")
                 raise InputError(
                     f"bearing number {self.bearing_number:.3g} is too high for a grid of "
                     f"{self.n_theta} cells around the bore (cell Peclet number {peclet:.3g}); "
-                    f"use n_theta >= {int(np.ceil(self.bearing_number * 2 * np.pi / 4))}.")
+                    f"{advice}.")
         return self._mesh
 
     def solve(self, e_x: float, e_y: float, start: np.ndarray | None = None

@@ -1,0 +1,65 @@
+"""Limits of the inputs: a film grid is refused before it is solved when its solve would
+exhaust the machine (issue 14: [1000, 1000] took 21.6 GB before the kernel killed it), and
+the gas film's grid advice stays inside the grid a design file may have."""
+
+import re
+import subprocess
+import sys
+
+import pytest
+
+from stabkit import BearingGeometry, Gas, InputError, JournalBearing, Oil
+from stabkit.design import parse_design
+from stabkit.examples import bundled_example
+from stabkit.film.compressible import GasFilmProblem
+from stabkit.limits import MAX_FILM_MEMORY, MAX_GRID_CELLS, film_memory
+
+OIL_DESIGN = bundled_example("oil_two_axial_groove").read_text(encoding="utf-8")
+
+
+def with_grid(grid: str) -> str:
+    return OIL_DESIGN.replace('clearance = "100 um"', f'clearance = "100 um"\ngrid = {grid}')
+
+
+def test_a_grid_that_would_exhaust_the_machine_is_refused_when_read():
+    with pytest.raises(InputError, match=r"^bearing\.grid: \[1000, 1000\] needs about 89\.5 GiB"
+                                         r".*e\.g\. \[1000, \d+\]\.$") as info:
+        parse_design(with_grid("[1000, 1000]"))
+    suggested = [int(n) for n in re.findall(r"\[(\d+), (\d+)\]\.$", str(info.value))[0]]
+    assert film_memory(suggested) <= MAX_FILM_MEMORY
+    with pytest.raises(InputError, match=r"^nonlinear_check\.grid: "):
+        parse_design(bundled_example("viana2022").read_text(encoding="utf-8").replace(
+            "[nonlinear_check]", "[nonlinear_check]\ngrid = [1000, 500]"))
+
+
+def test_the_python_api_refuses_the_same_grid():
+    with pytest.raises(InputError, match=r"^grid: \[1000, 1000\]"):
+        JournalBearing(BearingGeometry.plain(0.05, 0.1, 100e-6), Oil.iso_vg(32),
+                       grid=(1000, 1000))
+
+
+def test_the_memory_estimate_bounds_a_measured_solve():
+    """The estimate is above the peak memory of a real solve (measured in a fresh process:
+    about 170 MB on [200, 100], where the estimate says 184 MB), and within a factor of two
+    of it, so the limit refuses what would not fit without refusing what would."""
+    code = ("import resource; from stabkit import *; r0 = resource.getrusage("
+            "resource.RUSAGE_SELF).ru_maxrss; JournalBearing(BearingGeometry.plain(0.05, 0.1, "
+            "100e-6), Oil.iso_vg(32), grid=(200, 100)).equilibrium((0.0, -2000.0), 300.0); "
+            "print((resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - r0) * 1024)")
+    used = float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                check=True).stdout)
+    estimate = film_memory((200, 100))
+    assert used <= estimate <= 2 * used
+
+
+def test_gas_grid_advice_stays_within_the_schema():
+    """At a bearing number no grid of at most MAX_GRID_CELLS cells resolves, the message says
+    so instead of advising n_theta >= 7948601."""
+    problem = GasFilmProblem(BearingGeometry.plain(6e-3, 6e-3, 0.01e-6), Gas.air().viscosity,
+                             1e5, n_theta=48, n_z=4)
+    with pytest.raises(InputError) as info:
+        problem.mesh
+    message = str(info.value)
+    advised = [int(n) for n in re.findall(r"n_theta >= (\d+)", message)]
+    assert all(n <= MAX_GRID_CELLS for n in advised)
+    assert "beyond what the solver resolves" in message
