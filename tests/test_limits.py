@@ -63,3 +63,35 @@ def test_gas_grid_advice_stays_within_the_schema():
     advised = [int(n) for n in re.findall(r"n_theta >= (\d+)", message)]
     assert all(n <= MAX_GRID_CELLS for n in advised)
     assert "beyond what the solver resolves" in message
+
+
+BEARING = JournalBearing(BearingGeometry.axial_groove(0.05, 0.1, 100e-6),
+                         Oil.iso_vg(32, density=863.0))
+SPEED = 314.16
+
+
+def test_a_tiny_load_finds_its_near_centred_equilibrium():
+    """1e-6 N was refused as "the film cannot carry" (issue 14): the residual cannot fall
+    below the round-off of the film force. Near the centre the film is linear, so the
+    eccentricity is the one under 1 N scaled by the load, to O(eps^2) ~ 1e-7 here."""
+    one = BEARING.equilibrium((0.0, -1.0), SPEED).eccentricity_ratio
+    tiny = BEARING.equilibrium((0.0, -1e-6), SPEED)
+    assert tiny.eccentricity_ratio == pytest.approx(1e-6 * one, rel=1e-5)
+
+
+def test_a_one_nanometre_clearance_follows_the_sommerfeld_scaling():
+    """The film force at a given eccentricity ratio scales as 1 / c^2 (Sommerfeld number
+    S = mu N L D (R / c)^2 / W): 4905 N on a 1 nm clearance is the eccentricity of
+    4905 (1e-9 / 1e-4)^2 N on 100 um, in the linear range (was refused, issue 14)."""
+    narrow = JournalBearing(BearingGeometry.axial_groove(0.05, 0.1, 1e-9),
+                            Oil.iso_vg(32, density=863.0))
+    eq = narrow.equilibrium((0.0, -4905.0), SPEED)
+    same = BEARING.equilibrium((0.0, -4905.0 * (1e-9 / 100e-6) ** 2), SPEED)
+    assert eq.eccentricity_ratio == pytest.approx(same.eccentricity_ratio, rel=1e-4)
+
+
+def test_an_overload_states_the_force_the_film_carried():
+    from stabkit import ConvergenceError
+
+    with pytest.raises(ConvergenceError, match=r"cannot carry 5e\+06 N .*it carried [\d.e+]+ N"):
+        BEARING.equilibrium((0.0, -5e6), SPEED)

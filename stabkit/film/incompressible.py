@@ -915,13 +915,18 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     Raises
     ------
     ConvergenceError
-        When no step decreases the residual or the journal reaches 0.99 of the wall; the
-        message gives the eccentricity reached.
+        When no step decreases a residual above the round-off of the film force
+        (16 machine epsilons of |K c|), or the journal reaches 0.99 of the wall; the message
+        gives the force carried and the eccentricity reached.
     """
     W, e = np.asarray(load, dtype=float), np.asarray(start, dtype=float)
     Wn = float(np.hypot(*W))
     c = geometry.clearance
     sol, K = evaluate(e, None)
+    # the film force is known to round-off of the film's scale |K c|: when no step lowers
+    # a residual below that, the journal is at its equilibrium however small the load (a
+    # near-centred journal carrying a tiny load)
+    floor = 16 * np.finfo(float).eps * float(np.abs(K * c).max()) / Wn
     res = float(np.hypot(*(sol.force + W)) / Wn)
     for it in range(1, max_iterations + 1):
         if res < tol:
@@ -941,15 +946,19 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
             if new_res < res:
                 break
             lam *= 0.5
+            if lam < 1e-4 and res <= floor:
+                return e, sol, it - 1, res
             if lam < 1e-4:
                 raise ConvergenceError(
-                    f"no equilibrium: the film cannot carry {Wn:.4g} N (reached eps = "
-                    f"{eps:.4f} of a wall at {wall:.4f})", res, it, e)
+                    f"no equilibrium: the film cannot carry {Wn:.4g} N (it carried "
+                    f"{np.hypot(*sol.force):.4g} N when the journal reached eps = {eps:.4f}, "
+                    f"the wall at {wall:.4f})", res, it, e)
         e, (sol, K), res = trial, new, new_res
         if np.hypot(*e) > 0.99 * contact_radius(geometry, e) and res > tol:
             raise ConvergenceError(
                 f"no equilibrium: the film cannot carry {Wn:.4g} N below eps = 0.99 of the "
-                f"wall (reached eps = {np.hypot(*e):.4f})", res, it, e)
+                f"wall (it carried {np.hypot(*sol.force):.4g} N when the journal reached "
+                f"eps = {np.hypot(*e):.4f})", res, it, e)
     raise ConvergenceError("static equilibrium did not converge", res, max_iterations, e)
 
 
