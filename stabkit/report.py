@@ -193,22 +193,60 @@ def _warnings(result: StudyResult) -> list[str]:
 def _recommendation(result: StudyResult) -> dict:
     """The support of largest certified least-stable damping within the design rules' box
     (K_e up to the stiffness limit, C_e in the damping range) at the design point, in
-    words, against the design's own K_e and C_e."""
-    best, groups = result.optimize, result.check.groups
-    cert = float(np.min(best.certified)) if np.size(best.certified) else None
-    cert = cert if cert is not None and np.isfinite(cert) else None
-    short = f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m"
-    details = (f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g}), within the rules' box: "
-               f"least-stable damping ratio {best.value:.3g}"
-               + (f", certified >= {cert:.3g}" if cert is not None else "")
-               + f"; the design has {groups.K_e:.3g}, {groups.C_e:.3g}.")
+    words, against the design's own K_e and C_e.
+
+    When no support in the box stabilises the rotor it says so: the least unstable support
+    there, with its growth rate [1/s] and its damping ratio, and what the map over its
+    wider range reaches outside the box."""
+    best, check = result.optimize, result.check
+    groups = check.groups
+    design = f"the design has K_e = {groups.K_e:.3g}, C_e = {groups.C_e:.3g}."
+    at = (f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m "
+          f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g})")
+    stabilised = not best.status.startswith("not stabilisable")
+    extra: dict = {}
+    if stabilised:
+        cert = float(np.min(best.certified)) if np.size(best.certified) else None
+        cert = cert if cert is not None and np.isfinite(cert) else None
+        short = f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m"
+        details = (f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g}), within the rules' box: "
+                   f"least-stable damping ratio {best.value:.3g}"
+                   + (f", certified >= {cert:.3g}" if cert is not None else "")
+                   + f"; {design}")
+        zeta = best.value
+    else:
+        cert, zeta = None, float(np.min(best.damping))
+        growth = -float(np.min(best.decay_rate))
+        extra["growth_rate_per_s"] = growth
+        short = "None within the rules' box"
+        details = (f"stabilises the rotor: the least unstable support there, {at}, has a "
+                   f"growth rate of {growth:.4g} 1/s (least-stable damping ratio "
+                   f"{zeta:.3g}); " + _outside_the_box(check) + " " + design.capitalize())
     summary = f"{short} {details}"
     return {"method": "convex support design (positive-realness SDP, cvxpy and Clarabel) "
                       "within the rules' box", "status": best.status,
             "K_e": best.K_e, "C_e": best.C_e, "k_e": best.k_e, "c_e": best.c_e,
-            "zeta": best.value, "certified": cert, "summary": summary, "short": short,
+            "zeta": zeta, "certified": cert, **extra, "summary": summary, "short": short,
             "details": details,
             "result": best.to_dict()}
+
+
+def _outside_the_box(check) -> str:
+    """What the iso-damping map reaches over its whole range, for a design the rules' box
+    cannot stabilise."""
+    if check.map is None:
+        return "the map was not computed."
+    K, C, z = check.map.optimum
+    if z <= 0:
+        return (f"no support in the map's range stabilises it either (the best, K_e = "
+                f"{K:.3g}, C_e = {C:.3g}, has a damping ratio {z:.3g}): the film itself must "
+                f"change (bearing type, clearance, load or speed).")
+    edge = " (on the edge of the map: a wider range may reach more)" if any(
+        np.isclose(v, lim) for v, lim in ((K, check.map.K_e.min()), (K, check.map.K_e.max()),
+                                          (C, check.map.C_e.min()), (C, check.map.C_e.max()))
+    ) else ""
+    return (f"outside the box the map reaches a damping ratio of {z:.3g} at K_e = {K:.3g}, "
+            f"C_e = {C:.3g}{edge}: the rotor needs a support that the rules do not allow.")
 
 
 def _nonlinear_notes(result: StudyResult) -> list[str]:
