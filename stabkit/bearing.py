@@ -381,7 +381,8 @@ class JournalBearing:
         method : {"perturbation", "finite_difference"}
             Linear perturbation of the discrete film, or central differences of the film
             force with steps ``step`` c in position and ``step`` c omega in velocity
-            (handbook eq. 31).
+            (handbook eq. 31). Either way the feed line of a bore fed at its largest film
+            stays where the static position puts it, fixed in the housing.
         step : float
             Relative finite-difference step [-].
 
@@ -505,15 +506,16 @@ def _position(e) -> np.ndarray:
 
 def _finite_difference(problem: ReynoldsProblem, e: np.ndarray, step: float,
                        active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Central differences of the film force (handbook eq. 31)."""
+    """Central differences of the film force (handbook eq. 31), a feed line at the largest
+    film held where the position e puts it."""
     c, w = problem.geometry.clearance, problem.omega_ref
     K = np.zeros((2, 2))
     C = np.zeros((2, 2))
     for k in range(2):
         d = np.zeros(2)
         d[k] = step
-        fp = problem.solve(*(e + d), active=active).force
-        fm = problem.solve(*(e - d), active=active).force
+        fp = problem.solve(*(e + d), active=active, feed_position=e).force
+        fm = problem.solve(*(e - d), active=active, feed_position=e).force
         K[:, k] = -(fp - fm) / (2 * step * c)
         v = d * c * w
         fp = problem.solve(*e, *v, active=active).force

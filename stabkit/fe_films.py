@@ -114,8 +114,9 @@ class FilmSupport:
         return sol.force
 
     def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
-        """(K, C) [N/m, N s/m] at the last state of :meth:`force`."""
-        return self.state.perturbation(boundary=False)
+        """(K, C) [N/m, N s/m] at the last state of :meth:`force` (derivatives of that
+        force, whose feed line, for a bore fed at its largest film, follows the journal)."""
+        return self.state.perturbation(boundary=False, feed_follows=True)
 
     def check(self, u: np.ndarray, t: float) -> None:
         """Raise :class:`JournalContact` if the film at u [m] (time t [s]) is thinner

@@ -140,8 +140,10 @@ def test_long_bearing_limit(eps):
     long Swift-Stieber bearing (film.long_bearing, "reynolds"). End effects fall as
     D/L, so the values at L/D = 16 and 32 are extrapolated to D/L = 0 (Richardson); S within
     2 %, attitude within 0.5 deg, the eight coefficients within 2 % of the largest. The
-    closed form's film starts at the moving line of largest film, so its coefficients are
-    compared with finite differences, which move the feed line with the journal."""
+    closed form's film starts at the line of largest film of the displaced journal, so its
+    stiffness is compared with differences of the static force with the feed line moving
+    with the journal (``solve`` places it at each position's largest film), not with the
+    dynamic coefficients, which hold it in the housing; a velocity moves no feed line."""
     from stabkit.film.long_bearing import long_bearing
 
     ref = long_bearing(eps, "reynolds")
@@ -153,7 +155,13 @@ def test_long_bearing_limit(eps):
         W = sol.load
         S = MU * N * D * (R / C) ** 2 / (W / (LD * D))          # per unit length
         film = bearing.coefficients(SPEED, eccentricity=(eps, 0.0), method="finite_difference")
-        Kb, Cb = load_frame(film, W, np.arctan2(-sol.force[1], -sol.force[0]))
+        step = 1e-3
+        e = np.array([eps, 0.0])
+        K = np.column_stack([-(bearing.solve(e + d, SPEED).force
+                               - bearing.solve(e - d, SPEED).force) / (2 * step * C)
+                             for d in step * np.eye(2)])
+        Kb, Cb = load_frame(FilmCoefficients(K, film.C), W,
+                            np.arctan2(-sol.force[1], -sol.force[0]))
         values.append((S, sol.attitude_angle, Kb, Cb))
     S, phi, Kb, Cb = (2 * b - a for a, b in zip(*values, strict=True))
     assert S == pytest.approx(float(ref.sommerfeld), rel=0.02)

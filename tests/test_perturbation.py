@@ -21,6 +21,14 @@ The gas film's static stiffness (the impedance at whirl ratio 0) is checked the 
 against central differences of the steady gas-film force; Newton stops at a residual of
 1e-11, so the step is 1e-4 there (error about 1e-7 of |F|/c) with the same tolerance.
 
+A feed line at the largest film (Raimondi and Boyd's condition) is a hole in the housing:
+the handbook's eq. 31 shifts the journal in a bore that stays where it is, so the feed line
+stays at the angle of the static position's largest film while the journal is shifted
+(``feed_position`` of the solve). Earlier the coefficients turned the feed line with the
+journal and were checked against differences that moved it; that is the derivative of the
+static force as the equilibrium Newton sees it (``feed_follows=True``, checked as such), not
+the dynamic coefficients.
+
 The grids are small (36 x 6 cells): the identity holds on any grid. There is no rotation
 direction option (angles are taken in the direction of rotation); a reversed shaft is the
 mirrored bore.
@@ -29,8 +37,8 @@ mirrored bore.
 import numpy as np
 import pytest
 
-from stabkit import BearingGeometry, Gas, JournalBearing
-from stabkit.film.incompressible import ReynoldsProblem, coefficients_at
+from stabkit import BearingGeometry, Gas, Groove, JournalBearing, Lobe
+from stabkit.film.incompressible import ReynoldsProblem, coefficients_at, equilibrium
 
 MU, SPEED, L, D, C = 0.02, 100.0, 0.05, 0.1, 100e-6       # Pa s, rad/s, m, m, m
 GRID = (36, 6)
@@ -62,14 +70,17 @@ def relative_error(A, B):
     return np.abs(A - B).max() / np.abs(B).max()
 
 
-def central_differences(problem, e, active):
-    """-dF/dx and -dF/dxdot by central differences of the solved force (handbook eq. 31)."""
+def central_differences(problem, e, active, feed_follows=False):
+    """-dF/dx and -dF/dxdot by central differences of the solved force (handbook eq. 31),
+    a feed line at the largest film held at the angle of e unless it follows."""
     c, w = problem.geometry.clearance, problem.omega_ref
     K, Cm = np.zeros((2, 2)), np.zeros((2, 2))
+    feed = None if feed_follows else e
     for j in range(2):
         d = np.zeros(2)
         d[j] = STEP
-        plus, minus = (problem.solve(*(e + s * d), active=active) for s in (1, -1))
+        plus, minus = (problem.solve(*(e + s * d), active=active, feed_position=feed)
+                       for s in (1, -1))
         # the check needs one cavitated set on both sides (a set change is a kink)
         assert np.array_equal(plus.cavitated, minus.cavitated)
         K[:, j] = -(plus.force - minus.force) / (2 * STEP * c)
@@ -80,10 +91,10 @@ def central_differences(problem, e, active):
     return K, Cm
 
 
-def check(problem, e):
+def check(problem, e, feed_follows=False):
     e = np.asarray(e, dtype=float)
-    sol, K, Cm = coefficients_at(problem, *e, boundary=False)
-    K_fd, C_fd = central_differences(problem, e, sol.cavitated.ravel())
+    sol, K, Cm = coefficients_at(problem, *e, boundary=False, feed_follows=feed_follows)
+    K_fd, C_fd = central_differences(problem, e, sol.cavitated.ravel(), feed_follows)
     assert relative_error(K, K_fd) < TOL
     assert relative_error(Cm, C_fd) < TOL
     return sol, K, Cm
@@ -96,16 +107,47 @@ def test_perturbation_is_the_derivative_of_the_force(name, e):
     assert sol.cavitated.any()         # the film ruptures: the boundary terms take part
 
 
-def test_feed_line_turning_with_the_journal():
-    """Fed at its largest film, the feed line turns with the journal: a tangential step
-    turns the whole film (the cross column, K_xy and K_yy at a position on +x), a radial
-    one does not. The differences move the grid with the feed line."""
+# journal positions / c whose largest film (opposite the displacement) lies on a cell face
+# of the 36-cell grid (at 180 and 70 deg), so that a bore with a feed line cut there has
+# the same cells
+FEED_POSITIONS = [(0.4, 0.0), tuple(0.4 * np.array([np.cos(np.radians(250.0)),
+                                                    np.sin(np.radians(250.0))]))]
+
+
+@pytest.mark.parametrize("e", FEED_POSITIONS)
+def test_feed_line_fixed_in_the_housing(e):
+    """Fed at its largest film, the dynamic coefficients hold the feed line where the
+    static position puts it: they are the differences of the force of a plain bore with
+    an ambient feed line (a groove of zero width) cut at that angle of the housing, which
+    cannot move, on the same cells. A turning feed line (the earlier coefficients) makes
+    the cross column the turned force J F / |e| instead, differing by tens of % here."""
+    e = np.asarray(e)
     problem = ReynoldsProblem(GEOMETRIES["plain, feed at largest film"], MU, SPEED, *GRID)
-    sol, K, _ = check(problem, (0.4, 0.0))
-    # the turning film: dF/dt = (-F_y, F_x) / e, so K_xy = F_y / (c eps), K_yy = -F_x / (c eps)
-    eps = 0.4
-    np.testing.assert_allclose(K[:, 1], np.array([sol.force[1], -sol.force[0]]) / (C * eps),
-                               rtol=TOL)
+    sol, K, Cm = coefficients_at(problem, *e, boundary=False)
+    feed = float(np.arctan2(-e[1], -e[0]))         # the largest film, opposite e
+    housing = BearingGeometry(L, D, C, (Lobe(feed, feed + 2 * np.pi),),
+                              grooves=(Groove(feed, 0.0),))
+    reference = ReynoldsProblem(housing, MU, SPEED, *GRID)
+    np.testing.assert_allclose(reference.solve(*e).force, sol.force, rtol=1e-9)
+    K_fd, C_fd = central_differences(reference, e, sol.cavitated.ravel())
+    assert relative_error(K, K_fd) < TOL
+    assert relative_error(Cm, C_fd) < TOL
+
+
+def test_equilibrium_newton_follows_the_feed_line():
+    """The static equilibrium places the feed line at the largest film of the equilibrium
+    position (the iterates' Jacobian turns it with the journal, checked by differences that
+    move it), and its coefficients are those of the feed line fixed there."""
+    problem = ReynoldsProblem(GEOMETRIES["plain, feed at largest film"], MU, SPEED, *GRID)
+    check(problem, (0.4, 0.0), feed_follows=True)
+    W = -problem.solve(0.3, -0.2).force
+    eq = equilibrium(problem, W)
+    np.testing.assert_allclose(eq.eccentricity, (0.3, -0.2), atol=1e-8)
+    assert eq.iterations <= 8
+    np.testing.assert_array_equal(eq.K, eq.solution.state.perturbation()[0])
+    theta = eq.solution.mesh.face_theta
+    assert np.isclose(np.min(np.abs((theta - BearingGeometry.feed_angle(*eq.eccentricity)
+                                     + np.pi) % (2 * np.pi) - np.pi)), 0.0, atol=1e-12)
 
 
 def test_full_film_boundary_placement_changes_nothing():

@@ -183,8 +183,15 @@ class BearingGeometry:
         Axial grooves.
     feed_at_max_film : bool
         Put an ambient feed line at the largest film thickness of a plain bore (the
-        condition of Raimondi and Boyd's tables); it moves with the journal, also in the
-        dynamic coefficients.
+        condition of Raimondi and Boyd's tables). The feed line follows the static
+        position: a film solved at a journal position, and so the Newton iteration of the
+        static equilibrium, places it at that position's largest film (:meth:`feed_angle`).
+        A feed hole is fixed in the housing, so the dynamic coefficients hold it there: the
+        journal is shifted about its static position in a bore that does not move
+        (handbook eqs. 29-31), the feed line staying at the angle the static position
+        gave it; K and C are the derivatives of the film force with the feed line held at
+        that angle (``feed_position`` of
+        :meth:`stabkit.film.incompressible.ReynoldsProblem.solve`).
     name : str
         Bearing type, for reports.
 
@@ -440,6 +447,18 @@ class BearingGeometry:
     def _middle(self) -> np.ndarray:
         return np.array([lobe.middle for lobe in self.lobes])
 
+    @staticmethod
+    def feed_angle(e_x: float, e_y: float) -> float:
+        """Angle of the largest film thickness of a plain bore, where a bore fed at its
+        largest film has its feed line, for the journal at (e_x, e_y) / c [rad].
+
+        Examples
+        --------
+        >>> round(float(np.degrees(BearingGeometry.feed_angle(0.0, -0.5))), 6)
+        90.0
+        """
+        return float(np.arctan2(-e_y, -e_x) % TWO_PI)
+
     def segments(self, e_x: float = 0.0, e_y: float = 0.0) -> list[Segment]:
         """The circumference split into lubricated and fixed-pressure segments.
 
@@ -455,7 +474,7 @@ class BearingGeometry:
             Ordered by angle over [0, 2 pi).
         """
         if self.feed_at_max_film:     # one film all round, from the feed line to itself
-            feed = float(np.arctan2(-e_y, -e_x) % TWO_PI)
+            feed = self.feed_angle(e_x, e_y)
             return [Segment(feed, feed, -1), Segment(feed, feed + TWO_PI, 0),
                     Segment(feed + TWO_PI, feed + TWO_PI, -1)]
         fixed = [(g.center - g.width / 2, g.center + g.width / 2, g.pressure)

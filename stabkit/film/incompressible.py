@@ -21,7 +21,9 @@ between the sets by the sign of P and w; it stops when the sets repeat).
 Dynamic coefficients come from the first-order perturbation of the discrete equations about
 the static solution on its pressurised set (the cavitation boundary's first-order motion
 contributes nothing, since P = dP/dn = 0 there): the factorised operator of the last
-active-set step with four right-hand sides, for d/dX, d/dY, d/dX', d/dY'.
+active-set step with four right-hand sides, for d/dX, d/dY, d/dX', d/dY'. The bore stays
+where it is while the journal is perturbed (handbook eqs. 29-31): the feed line of a bore fed
+at its largest film stays at the angle of the static solution's largest film.
 
 References
 ----------
@@ -344,7 +346,8 @@ class ReynoldsProblem:
         return 2 * self.pressure_scale * self.geometry.radius ** 2
 
     def mesh(self, e_x: float, e_y: float) -> Mesh:
-        """The grid at a journal position (rebuilt only for a moving feed line)."""
+        """The grid with the feed line of a bore fed at its largest film placed at the
+        largest film of the journal at (e_x, e_y) / c (built once for any other bore)."""
         if self.geometry.feed_at_max_film or self._mesh is None:
             m = build_mesh(self.geometry, self.n_theta, self.n_z, e_x, e_y)
             if not self.geometry.feed_at_max_film:
@@ -353,7 +356,7 @@ class ReynoldsProblem:
         return self._mesh
 
     def solve(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
-              active: np.ndarray | None = None) -> FilmSolution:
+              active: np.ndarray | None = None, feed_position=None) -> FilmSolution:
         """Film at a journal position and velocity.
 
         Parameters
@@ -365,6 +368,11 @@ class ReynoldsProblem:
         active : ndarray of bool, optional
             Cavitated set to start the active-set iteration from (e.g. a neighbouring
             solution's ``cavitated.ravel()``).
+        feed_position : (float, float), optional
+            For a bore fed at its largest film: the journal position / c [-] whose largest
+            film places the feed line, e.g. a static position about which the journal is
+            shifted with the feed line held in the housing; default (e_x, e_y). Other bores
+            ignore it.
 
         Returns
         -------
@@ -379,7 +387,7 @@ class ReynoldsProblem:
         for name, v in (("e_x", e_x), ("e_y", e_y), ("v_x", v_x), ("v_y", v_y)):
             if not np.isfinite(v):
                 raise InputError(f"journal {name} must be finite, got {v}.")
-        mesh = self.mesh(e_x, e_y)
+        mesh = self.mesh(*((e_x, e_y) if feed_position is None else feed_position))
         op = _Operator(self, mesh, e_x, e_y)
         c = self.geometry.clearance
         vel = (v_x / (c * self.omega_ref), v_y / (c * self.omega_ref))
@@ -653,12 +661,21 @@ class _State:
                                        ratio_z[:, :-1])
         return ratio_t, ratio_z
 
-    def perturbation(self, boundary: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    def perturbation(self, boundary: bool = True, feed_follows: bool = False
+                     ) -> tuple[np.ndarray, np.ndarray]:
         """Stiffness K [N/m] and damping C [N s/m] from four right-hand sides.
 
         ``boundary=False`` skips the sub-cell placement of the film boundary: the exact
         derivative of the discrete force on the current cavitated set, which is what
         Newton's method wants (and needs no new factorisation).
+
+        The perturbation is that of the discrete equations on this solution's grid, so the
+        feed line of a bore fed at its largest film stays where this solution put it, fixed
+        in the housing: the dynamic coefficients (handbook eqs. 29-31).
+        ``feed_follows=True`` adds the turning of that feed line with the journal (for a
+        solution whose feed line is at its own largest film): the derivative of the static
+        force of :meth:`ReynoldsProblem.solve` with its default feed line, which Newton's
+        method for the static equilibrium wants. It changes no other bore.
         """
         op, m, pr = self.op, self.op.mesh, self.problem
         rhs = np.zeros((m.size, 4))
@@ -709,7 +726,7 @@ class _State:
         K = -dF[:, :2] / c
         C = -dF[:, 2:] / (c * pr.omega_ref)
         e = self.eccentricity
-        if pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
+        if feed_follows and pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
             # the feed line turns with the journal: a tangential displacement turns the
             # whole film of the plain bore, dF/dt = J F / |e|; a radial one does not
             r = e / np.hypot(*e)
@@ -798,15 +815,18 @@ class Equilibrium:
 
 
 def coefficients_at(problem: ReynoldsProblem, e_x: float, e_y: float,
-                    active: np.ndarray | None = None, boundary: bool = True
+                    active: np.ndarray | None = None, boundary: bool = True,
+                    feed_follows: bool = False
                     ) -> tuple[FilmSolution, np.ndarray, np.ndarray]:
     """Film solution and (K, C) by linear perturbation at a journal position.
 
     ``active`` is a cavitated set to start the active-set iteration from; ``boundary``
-    places the film boundary between cells (see :meth:`_State.perturbation`).
+    places the film boundary between cells and ``feed_follows`` turns the feed line of a
+    bore fed at its largest film with the journal (see :meth:`_State.perturbation`; by
+    default it is fixed in the housing, as for the dynamic coefficients).
     """
     sol = problem.solve(e_x, e_y, active=active)
-    K, C = sol.state.perturbation(boundary)
+    K, C = sol.state.perturbation(boundary, feed_follows)
     return sol, K, C
 
 
@@ -841,6 +861,8 @@ def equilibrium(problem: ReynoldsProblem, load, start=None, tol: float = 1e-10,
     -----
     The step solves (K c) de = F + W with K from the linear perturbation of the current
     film, and is halved until |F + W| decreases and the journal stays clear of the bore.
+    The feed line of a bore fed at its largest film follows the iterates (K includes its
+    turning); the coefficients at the equilibrium hold it fixed in the housing.
     """
     with one_blas_thread():
         return _equilibrium(problem, load, start, tol, max_iterations)
@@ -870,7 +892,8 @@ def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
 
     def evaluate(pos, previous):
         active = previous.cavitated.ravel() if previous is not None else first_active
-        sol, K, _ = coefficients_at(problem, *pos, active=active, boundary=False)
+        sol, K, _ = coefficients_at(problem, *pos, active=active, boundary=False,
+                                    feed_follows=True)
         return sol, K
 
     e, sol, its, res = newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
