@@ -5,7 +5,8 @@
    :mod:`stabkit.validation.film`).
 3. Lund & Thomsen (1978) and Someya (1989) tables (cases of :mod:`stabkit.validation.film`).
 4. Closed-form limits: short (Ocvirk) bearing and long (Swift-Stieber) bearing.
-5. Linear perturbation against central finite differences.
+5. Linear perturbation against central finite differences, and the bore fed at its largest
+   film against a feed line cut in the housing.
 6. The lobed bearings of Viana et al. (2022), seed 001.
 
 Grids used (cells around the circumference, cells over half the length): the default of
@@ -22,7 +23,9 @@ import numpy as np
 from ...bearing import DEFAULT_GRID, CoefficientTable, JournalBearing
 from ...errors import ConvergenceError, InputError
 from ...film.coefficients import FilmCoefficients
-from ...film.geometry import BearingGeometry
+from ...film.geometry import BearingGeometry, Groove, Lobe
+from ...film.incompressible import coefficients_at
+from ...film.load_frame import whirl_threshold
 from ...film.long_bearing import long_bearing
 from ...film.short_bearing import short_bearing
 from ...fluids import Oil
@@ -95,6 +98,14 @@ def at_position(bearing: JournalBearing, e, speed=SPEED, method="perturbation",
     K, C = load_frame(f.K, f.C, load, speed, bearing.geometry.clearance)
     return dict(S=bearing.sommerfeld(sol.load, speed), phi=np.degrees(sol.attitude_angle),
                 K=K, C=C)
+
+
+def turning_feed_stiffness(bearing: JournalBearing, e, speed=SPEED) -> np.ndarray:
+    """K c/W in the load frame at a journal position of a bore fed at its largest film, the
+    feed line turning with the journal (the static derivative; the dynamic coefficients
+    hold it fixed)."""
+    sol, K, C = coefficients_at(bearing.film(speed), *e, feed_follows=True)
+    return load_frame(K, C, -sol.force, speed, bearing.geometry.clearance)[0]
 
 
 def matrix_err(a: np.ndarray, ref: np.ndarray) -> float:
@@ -431,7 +442,9 @@ def short_limit() -> tuple[list[str], dict]:
             for grid in ((144, 24), (288, 24)):
                 g = BearingGeometry.plain(LD * DIAM, DIAM, CLEAR)
                 try:
-                    res = at_position(JournalBearing(g, OIL, grid), (eps, 0.0))
+                    b = JournalBearing(g, OIL, grid)
+                    res = at_position(b, (eps, 0.0))
+                    res["K"] = turning_feed_stiffness(b, (eps, 0.0))
                 except FAILED as exc:
                     body.append([f"{eps:g}", f"1/{round(1 / LD)}", grid_name(grid),
                                  f"failed: {exc}", "", "", ""])
@@ -464,11 +477,15 @@ def long_limit() -> tuple[list[str], dict]:
            "should fall roughly like D/L (ratio 2 per doubling). Grids: the default "
            f"{grid_name(DEFAULT_GRID)} and {grid_name((144, 48))} (four times the axial "
            "cells, since the axial spacing grows with L/D).", "",
-           "The stiffness `JournalBearing.coefficients` returns for this geometry is that of "
-           "a feed line turning with the journal, as in the closed form (the column for a "
-           "displacement along the line of centres from the linear perturbation, the column "
-           "across it from the exact rotation of the static force; velocities do not move "
-           "the feed line), so K and B are compared with the closed form as returned.", ""]
+           "The closed form's film starts at the largest film of the displaced journal, so "
+           "its stiffness is that of a feed line turning with the journal. K is therefore "
+           "the finite bearing's stiffness with the feed line turning "
+           "(`coefficients_at(..., feed_follows=True)`: the column for a displacement along "
+           "the line of centres from the linear perturbation, the column across it from the "
+           "exact rotation of the static force), not the dynamic coefficients "
+           "`JournalBearing.coefficients` returns, which hold the feed line fixed in the "
+           "housing (section 5); B is as returned (velocities do not move the feed line).",
+           ""]
     worst = {}
     body = []
     for eps in (0.3, 0.6, 0.8):
@@ -481,7 +498,9 @@ def long_limit() -> tuple[list[str], dict]:
             for grid in (DEFAULT_GRID, (144, 48)):
                 g = BearingGeometry.plain(LD * DIAM, DIAM, CLEAR, feed_at_max_film=True)
                 try:
-                    res = at_position(JournalBearing(g, OIL, grid), (eps, 0.0))
+                    b = JournalBearing(g, OIL, grid)
+                    res = at_position(b, (eps, 0.0))
+                    res["K"] = turning_feed_stiffness(b, (eps, 0.0))
                 except FAILED as exc:
                     body.append([f"{eps:g}", f"{LD}", grid_name(grid), f"failed: {exc}"]
                                 + [""] * 5)
@@ -630,10 +649,69 @@ def perturbation_vs_fd() -> tuple[list[str], dict]:
             f"{pct(p['B'])}; largest per grid (K or B) " + ", ".join(p["per_grid"])
             + f"; the two step sizes differ by at most {pct(p['steps'])}"
             + (", less than their difference from the perturbation. " if p["below"] else ". ")
-            + "Both methods turn "
-            "the feed line with the journal, the finite differences by solving the film at "
-            "each displaced position, the perturbation through the exact rotation of the "
-            "static force (section 4).", ""]
+            + "Both methods hold "
+            "the feed line at the angle of the static position's largest film, fixed in the "
+            "housing (below).", ""]
+    return out, worst
+
+
+def fixed_feed() -> tuple[list[str], dict]:
+    """The bore fed at its largest film against a plain bore with the feed line cut in the
+    housing at the same angle."""
+    out = ["### Fed at the largest film: the feed line fixed in the housing", "",
+           "A feed hole is fixed in the housing: the coefficients shift the journal in a "
+           "bore that stays where it is (handbook eqs. 29-31), so those of "
+           "`BearingGeometry.plain(..., feed_at_max_film=True)` hold the feed line at the "
+           "angle of the static position's largest film. Reference: the plain 360 deg bore "
+           "with an ambient feed line cut in the housing at that angle, `BearingGeometry(L, "
+           "D, c, (Lobe(0, 2 pi),), grooves=(Groove(theta_f, 0),))`, which does not use the "
+           "option. L/D = 1, journal placed at (eps, 0) (feed line at theta_f = 180 deg, on "
+           f"a cell face of the default grid {grid_name(DEFAULT_GRID)}, so both bores have "
+           "the same cells: they must agree to round-off), `JournalBearing.coefficients` "
+           "in the load frame; errors over the largest entry of the reference. The last "
+           "columns: the stiffness with the feed line turning with the journal (what the "
+           "option returned before; `coefficients_at(..., feed_follows=True)`), its "
+           "difference from the reference, and Lund's critical mass M_c c omega^2 / W "
+           "(`whirl_threshold`: the mass of a rigid rotor on the film at its threshold of "
+           "instability) of both.", ""]
+    body, worst = [], {}
+    for eps in (0.1, 0.3, 0.6):
+        e = (eps, 0.0)
+        feed = BearingGeometry.feed_angle(*e)
+        option = JournalBearing(BearingGeometry.plain(DIAM, DIAM, CLEAR,
+                                                      feed_at_max_film=True), OIL)
+        housing = JournalBearing(BearingGeometry(DIAM, DIAM, CLEAR, (Lobe(0.0, 2 * np.pi),),
+                                                 grooves=(Groove(feed, 0.0),)), OIL)
+        try:
+            got, ref = at_position(option, e), at_position(housing, e)
+            K_turn = turning_feed_stiffness(option, e)
+        except FAILED as exc:
+            body.append([f"{eps:g}", f"failed: {exc}"] + [""] * 8)
+            continue
+        eK, eB = matrix_err(got["K"], ref["K"]), matrix_err(got["C"], ref["C"])
+        e_turn = matrix_err(K_turn, ref["K"])
+        m_fixed = float(whirl_threshold(got["K"], got["C"])[1])
+        m_turn = float(whirl_threshold(K_turn, got["C"])[1])
+        worst[eps] = dict(K=eK, B=eB, turning=e_turn, M_c=m_turn / m_fixed - 1)
+        body.append([f"{eps:g}", " ".join(f"{v:.4f}" for v in got["K"].ravel()),
+                     " ".join(f"{v:.4f}" for v in got["C"].ravel()),
+                     " ".join(f"{v:.4f}" for v in ref["K"].ravel()),
+                     " ".join(f"{v:.4f}" for v in ref["C"].ravel()),
+                     f"{100 * eK:.1e} %", f"{100 * eB:.1e} %",
+                     " ".join(f"{v:.4f}" for v in K_turn.ravel()), pct(e_turn),
+                     f"{m_fixed:.4g} / {m_turn:.4g} ({100 * (m_turn / m_fixed - 1):+.1f} %)"])
+    out += table(["eps", "K option xx xy yx yy", "B option", "K housing feed line",
+                  "B housing feed line", "K err", "B err", "K feed line turning",
+                  "turning vs housing", "M_c fixed / turning"], body)
+    if worst:
+        out += ["", f"The option's coefficients are those of the feed line cut in the housing "
+                f"to {max(max(w['K'], w['B']) for w in worst.values()):.1e} of the largest "
+                "entry (round-off). The stiffness of a feed line turning with the journal "
+                f"differs from it by {', '.join(pct(w['turning']) for w in worst.values())} and "
+                "Lund's critical mass by "
+                + ", ".join(f"{100 * w['M_c']:+.1f} %" for w in worst.values()) + " at eps = "
+                f"{', '.join(f'{eps:g}' for eps in worst)}."]
+    out.append("")
     return out, worst
 
 
@@ -873,7 +951,7 @@ def fig_coefficients(tables: dict, save) -> None:
     fig, axes = plt.subplots(len(tables), 2, figsize=(10, 3.0 * len(tables)),
                              constrained_layout=True)
     for row, (lab, t) in zip(axes, tables.items(), strict=True):
-        t.plot(axes=row)
+        t.plot(ax=row)
         row[0].set_title(f"{lab}: stiffness", fontsize=9)
         row[1].set_title(f"{lab}: damping", fontsize=9)
     save(fig, "lobed_coefficients.png")
@@ -903,6 +981,7 @@ def blocks(save) -> list[dict]:
     for key, fn in (("grid", lambda: grid_study(save)), ("rb", raimondi_boyd),
                     ("tables", coefficient_tables), ("short", short_limit),
                     ("long", long_limit), ("fd", perturbation_vs_fd),
+                    ("feed", fixed_feed),
                     ("viana", lambda: viana(save))):
         t = time.perf_counter()
         result = fn()
