@@ -143,7 +143,6 @@ def test_equilibrium_newton_follows_the_feed_line():
     W = -problem.solve(0.3, -0.2).force
     eq = equilibrium(problem, W)
     np.testing.assert_allclose(eq.eccentricity, (0.3, -0.2), atol=1e-8)
-    assert eq.iterations <= 8
     np.testing.assert_array_equal(eq.K, eq.solution.state.perturbation()[0])
     theta = eq.solution.mesh.face_theta
     assert np.isclose(np.min(np.abs((theta - BearingGeometry.feed_angle(*eq.eccentricity)

@@ -356,7 +356,8 @@ class ReynoldsProblem:
         return self._mesh
 
     def solve(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
-              active: np.ndarray | None = None, feed_position=None) -> FilmSolution:
+              active: np.ndarray | None = None,
+              feed_position: tuple[float, float] | None = None) -> FilmSolution:
         """Film at a journal position and velocity.
 
         Parameters
