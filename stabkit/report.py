@@ -221,7 +221,7 @@ def _recommendation(result: StudyResult) -> dict:
         short = "None within the rules' box"
         details = (f"stabilises the rotor: the least unstable support there, {at}, has a "
                    f"growth rate of {growth:.4g} 1/s (least-stable damping ratio "
-                   f"{zeta:.3g}); " + _outside_the_box(check) + " " + design.capitalize())
+                   f"{zeta:.3g}); " + _outside_the_box(check) + " " + design[0].upper() + design[1:])
     summary = f"{short} {details}"
     return {"method": "convex support design (positive-realness SDP, cvxpy and Clarabel) "
                       "within the rules' box", "status": best.status,
