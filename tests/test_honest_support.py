@@ -1,0 +1,44 @@
+"""A design that no support in the rules' box stabilises gets that answer, in words an
+engineer can act on, the same in the report and the optimiser (issue 14)."""
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from stabkit.design import load_design
+from stabkit.report import build_report
+from stabkit.study import Study
+
+TURBO = Path(__file__).parent / "data" / "turbocharger.toml"
+
+
+@pytest.fixture(scope="module")
+def result():
+    return Study(load_design(TURBO)).run(["check", "optimize"])
+
+
+def test_the_optimiser_finds_no_stabilising_support_in_the_box(result):
+    assert result.optimize.status.startswith("not stabilisable")
+    assert np.all(np.abs(result.optimize.damping) <= 1)
+
+
+def test_the_report_says_so_with_a_growth_rate_and_a_damping_ratio(result):
+    """Was: "least-stable damping ratio -1.75e+03, certified >= -1.75e+03", a decay rate
+    printed as a damping ratio."""
+    rec = build_report(result).data["recommendation"]
+    text = rec["summary"]
+    assert text.startswith("None within the rules' box stabilises the rotor")
+    growth = float(re.search(r"growth rate of ([\d.e+]+) 1/s", text).group(1))
+    assert growth == pytest.approx(-np.min(result.optimize.decay_rate), rel=1e-3)
+    zeta = float(re.search(r"least-stable damping ratio (-?[\d.]+)\)", text).group(1))
+    assert -1 <= zeta < 0 and zeta == pytest.approx(np.min(result.optimize.damping), abs=5e-3)
+    assert rec["zeta"] == pytest.approx(zeta, abs=5e-3) and rec["certified"] is None
+    K, C, z = result.check.map.optimum
+    assert f"damping ratio of {z:.3g} at K_e = {K:.3g}, C_e = {C:.3g}" in text
+    assert "the rules do not allow" in text
+    groups = result.check.groups
+    assert text.endswith(f"The design has K_e = {groups.K_e:.3g}, C_e = {groups.C_e:.3g}.")
+    for number in re.findall(r"damping ratio (?:of )?(-?[\d.e+-]+)", text):
+        assert -1 <= float(number) <= 1
