@@ -629,24 +629,25 @@ def parse_design(text: str, source: str = "<string>") -> Design:
     )
 
 
-def load_design(path_or_text: str | os.PathLike) -> Design:
-    """Read a design file.
+def load_design(path: str | os.PathLike) -> Design:
+    """Read a design file (UTF-8, with or without a byte-order mark).
 
     Parameters
     ----------
-    path_or_text : str or os.PathLike
-        Path of a TOML design file; a ``str`` that contains a newline is taken as the TOML
-        text itself.
+    path : str or os.PathLike
+        Path of a TOML design file; always a path, whatever characters it holds
+        (:func:`parse_design` takes the TOML text itself).
 
     Returns
     -------
     Design
-        The design in SI units, with :attr:`Design.source` the path (or "<string>").
+        The design in SI units, with :attr:`Design.source` the path.
 
     Raises
     ------
     InputError
-        When the file cannot be read or the design is invalid (see :func:`parse_design`).
+        When the path is empty, the file cannot be read or the design is invalid (see
+        :func:`parse_design`).
 
     Examples
     --------
@@ -657,11 +658,11 @@ def load_design(path_or_text: str | os.PathLike) -> Design:
     >>> design.rotor_mass, design.bearings, design.film.k_direct      # kg, -, N/m
     (0.00667, 2, 472000.0)
     """
-    if isinstance(path_or_text, str) and "\n" in path_or_text:
-        return parse_design(path_or_text)
-    path = Path(path_or_text)
+    if isinstance(path, str) and not path:      # Path("") would be the current folder
+        raise InputError("design file: an empty path was given (an unset variable?).")
+    path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         raise InputError(f'design file "{path}" not found.') from None
     except UnicodeDecodeError:

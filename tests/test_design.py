@@ -195,10 +195,10 @@ def test_support_arrays_are_read_only(spindle):
 
 # Loading from paths and text.
 
-def test_load_accepts_str_path_and_text():
+def test_load_accepts_str_path_and_parse_takes_text():
     path = EXAMPLES / "spindle.toml"
     assert load_design(str(path)).source == str(path)
-    assert load_design(path.read_text(encoding="utf-8")).source == "<string>"
+    assert parse_design(path.read_text(encoding="utf-8")).source == "<string>"
 
 
 def test_file_not_found(tmp_path):
