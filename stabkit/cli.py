@@ -10,13 +10,19 @@
     stabkit threshold [DESIGN] [-o DIR] onset speed, whirl frequency, critical mode, margin;
                                         writes campbell.png and root_locus.png; exit 0 when
                                         stable at the design speed, 1 when not
+    stabkit --quiet ...                 no progress bars
+    stabkit --debug ...                 an error ends with its traceback, not one line
 
 Without DESIGN the bundled example (the spindle of Waumans et al. 2011, its gas film solved
 from the wave bearing) is used. Each command reads the design, runs its
 :class:`~stabkit.study.Study` and prints the result; a design with a [bearing] has its oil or
 gas film solved by the study, and check and modes then print the equilibrium found
-(eccentricity ratio and attitude angle) when there is a load. Invalid input prints one line
-and exits with status 2.
+(eccentricity ratio and attitude angle) when there is a load. An empty DESIGN (``""``, as
+from an unset shell variable) is invalid input, never the bundled example.
+
+Every command checks its output path before it computes, and ends with one of the exit
+statuses of :data:`EXIT_STATUSES`; a failure prints one line on stderr, and a traceback
+only with ``--debug``.
 """
 
 from __future__ import annotations
@@ -24,18 +30,31 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
 from .design import load_design
-from .errors import InputError
+from .errors import ConvergenceError, InputError, JournalContact
 from .examples import bundled_example
 from .files import save_figure
 from .progress import show_progress
 from .rules import DesignCheck
 from .study import FLEXIBLE_MODES, Study
 
-__all__ = ["main"]
+__all__ = ["EXIT_STATUSES", "main"]
+
+EXIT_STATUSES = """\
+exit status:
+  0    pass: every rule passes, stable at the design speed, a support found
+  1    fail: a rule fails, unstable at the design speed, no support found
+  2    invalid input: the design file, an option or an output path (one line naming it)
+  3    a solver could not answer: no equilibrium, no convergence or out of memory
+       (one line with the residual and the iterations)
+  4    an internal error: one line naming the command and the design; please report it
+       (--debug shows the traceback)
+  130  interrupted (Ctrl-C)
+A closed pipe (stabkit check | head -1) ends the command silently with status 0."""
 
 _STATUS_MARK = {"pass": "pass", "advice": "ADVICE", "fail": "FAIL", "off": "off", "n/a": "n/a"}
 
@@ -87,15 +106,47 @@ def _print_modes(title: str, modes) -> None:
               f"  {m.log_decrement:>8.4g}   {m.whirl}")
 
 
-def _write_atomic(fig, path: Path, check_only: bool = False) -> None:
-    path = Path(path)
-    if path.suffix.lower() not in (".png", ".pdf", ".svg"):
-        raise InputError(f"output file {path}: use a .png, .pdf or .svg name.")
-    if not path.parent.exists():
-        raise InputError(f"output file {path}: folder {path.parent} does not exist.")
-    if check_only:
-        return
+def _write_atomic(fig, path: Path) -> None:
     save_figure(fig, path, dpi=130, bbox_inches="tight")
+
+
+def _check_output(command: str, output: str | None) -> None:
+    """Refuse, before anything is computed, an output path the command could not write.
+
+    report and threshold write into a folder (report creates it when its parent exists),
+    map and optimize write one image file (optimize only with ``-o``).
+
+    Raises
+    ------
+    InputError
+        Naming the option ``-o``: an empty path, a file where a folder is expected, a folder
+        where a file is expected, a folder that does not exist or is not writable, an image
+        name without a .png, .pdf or .svg suffix.
+    """
+    if output is None:
+        return
+    where = f'option -o "{output}"'
+    if not output:
+        raise InputError("option -o: an empty path was given.")
+    path = Path(output)
+    if command in ("report", "threshold"):
+        if path.exists() and not path.is_dir():
+            raise InputError(f"{where}: is a file, not a folder.")
+        if command == "threshold" and not path.is_dir():
+            raise InputError(f"{where}: the folder does not exist.")
+        folder = path if path.is_dir() else path.parent
+        if not folder.is_dir():
+            raise InputError(f"{where}: its parent folder {folder} does not exist.")
+    else:
+        if path.suffix.lower() not in (".png", ".pdf", ".svg"):
+            raise InputError(f"{where}: use a .png, .pdf or .svg name.")
+        if path.is_dir():
+            raise InputError(f"{where}: is a folder, not an image file.")
+        folder = path.parent
+        if not folder.is_dir():
+            raise InputError(f"{where}: the folder {folder} does not exist.")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise InputError(f"{where}: the folder {folder} is not writable.")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -104,9 +155,12 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="stabkit", description="Stability of rotors on fluid-film bearings.")
+    p = _Parser(prog="stabkit", description="Stability of rotors on fluid-film bearings.",
+                epilog=EXIT_STATUSES, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("-q", "--quiet", action="store_true",
                    help="no progress bars (they are shown only on a terminal anyway)")
+    p.add_argument("--debug", action="store_true",
+                   help="let an error end with its Python traceback instead of one line")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     help_design = "design file (TOML); default: the bundled spindle example"
     c = sub.add_parser("check", help="check the support design rules and the damping")
@@ -145,8 +199,6 @@ def _parser() -> argparse.ArgumentParser:
 
 def _optimize(study: Study, args) -> int:
     design = study.design
-    if args.output and not design.rigid_support:    # else the study's error comes first
-        _write_atomic(None, Path(args.output), check_only=True)
     speeds = study.operating_speeds(args.robust)
     best = study.optimize(robust=args.robust, within_rules=args.within_rules)
     exact = study.damping_over_frequency(best, speeds) if args.robust else None
@@ -185,8 +237,6 @@ def _optimize(study: Study, args) -> int:
 def _report(study: Study, folder: Path) -> int:
     from .report import build_report, write_report
 
-    if not folder.parent.is_dir():
-        raise InputError(f"output folder {folder}: its parent {folder.parent} does not exist.")
     import matplotlib
     matplotlib.use("Agg")
     report = build_report(study.run())
@@ -201,8 +251,6 @@ def _report(study: Study, folder: Path) -> int:
 
 def _threshold(study: Study, folder: Path, as_json: bool) -> int:
     design = study.design
-    if not folder.is_dir():
-        raise InputError(f"output folder {folder} does not exist.")
     import matplotlib
     matplotlib.use("Agg")
     summary = study.threshold()
@@ -227,10 +275,8 @@ def _threshold(study: Study, folder: Path, as_json: bool) -> int:
     return 0 if summary.stable_at_design_speed else 1
 
 
-def _run(argv: list[str] | None) -> int:
-    args = _parser().parse_args(argv)
-    show_progress(not args.quiet)
-    study = Study(load_design(args.design or bundled_example()))
+def _run(args: argparse.Namespace, study: Study) -> int:
+    """Run the command of ``args`` on ``study``; returns the exit status (0 or 1)."""
     design = study.design
     if args.command == "check":
         chk = study.check()
@@ -294,16 +340,76 @@ def _flexible_modes(study: Study, modes, as_json: bool) -> int:
     return 0
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``stabkit`` command; returns the exit status."""
+def _failure(exc: Exception, command: str, design: str) -> tuple[int, str]:
+    """The exit status and the message for an exception that ended ``command``."""
+    if isinstance(exc, InputError):
+        return 2, f"error: {exc}"
+    if isinstance(exc, (FileNotFoundError, IsADirectoryError, PermissionError)):
+        return 2, f"error: {exc.strerror}: {exc.filename}" if exc.filename else f"error: {exc}"
+    if isinstance(exc, (ConvergenceError, JournalContact)):
+        return 3, f"the solver could not answer: {exc}"
+    if isinstance(exc, MemoryError):
+        return 3, f"the solver could not answer: out of memory ({exc or 'no detail given'})"
+    return 4, (f'internal error in {command} on design "{design}": {type(exc).__name__}: '
+               f"{exc}; please report it (run with --debug for the traceback)")
+
+
+def _one_line(text: str) -> str:
+    """``text`` with its line breaks escaped, so that a message stays on one line."""
+    return text.replace("\r", "\\r").replace("\n", "\\n")
+
+
+def _silence_stdout() -> None:
+    """Point stdout at the null device, so that the interpreter's flush at exit does not
+    raise again on a closed pipe (the Python documentation's note on SIGPIPE)."""
     try:
-        return _run(argv)
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):    # not a file (e.g. captured in a test)
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``stabkit`` command; returns the exit status (see
+    :data:`EXIT_STATUSES`).
+
+    Output that the terminal's encoding cannot show is escaped (``\\xb5`` for "µ" on an
+    ASCII stdout), never an error. Every exception ends in one line on stderr and its exit
+    status, or, with ``--debug``, propagates with its traceback.
+    """
+    for stream in (sys.stdout, sys.stderr):
+        if hasattr(stream, "reconfigure"):
+            stream.reconfigure(errors="backslashreplace")
+    try:
+        args = _parser().parse_args(argv)
     except InputError as exc:
-        print(f"stabkit: error: {exc}", file=sys.stderr)
+        print(f"stabkit: error: {_one_line(str(exc))}", file=sys.stderr)
         return 2
-    except (FileNotFoundError, IsADirectoryError, PermissionError) as exc:
-        print(f"stabkit: error: {exc.strerror}: {exc.filename}", file=sys.stderr)
-        return 2
+    name = args.design if args.design is not None else "the bundled example"
+    try:
+        show_progress(not args.quiet)
+        _check_output(args.command, getattr(args, "output", None))
+        design = load_design(bundled_example() if args.design is None else args.design)
+        name = design.name
+        status = _run(args, Study(design))
+        sys.stdout.flush()              # a closed pipe raises here, not at the exit
+        return status
+    except BrokenPipeError:             # the reader has gone (stabkit check | head -1)
+        _silence_stdout()
+        return 0
+    except KeyboardInterrupt:
+        if args.debug:
+            raise
+        print("stabkit: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:
+        if args.debug:
+            raise
+        status, message = _failure(exc, args.command, name)
+        print(f"stabkit: {_one_line(message)}", file=sys.stderr)
+        return status
 
 
 if __name__ == "__main__":

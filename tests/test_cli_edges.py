@@ -1,0 +1,193 @@
+"""The stabkit command at its edges: exit statuses, one-line messages, output paths checked
+before the work, closed pipes, Ctrl-C, an ASCII terminal, and design files as people have
+them (a byte-order mark, an empty argument, a newline in a path)."""
+
+import io
+import os
+import subprocess
+import sys
+
+import pytest
+
+from stabkit.cli import main
+from stabkit.design import load_design
+from stabkit.errors import ConvergenceError, JournalContact
+from stabkit.examples import bundled_example
+from stabkit.study import Study
+
+FILM_GIVEN = bundled_example("spindle_film_given")
+
+
+def _one_line(err: str) -> str:
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    return err
+
+
+def _not_reached(*args, **kwargs):
+    pytest.fail("the computation started before the output path was checked")
+
+
+@pytest.fixture
+def no_computation(monkeypatch):
+    """Every analysis that writes a file fails the test when it is reached."""
+    for method in ("run", "threshold", "map", "optimize"):
+        monkeypatch.setattr(Study, method, _not_reached)
+
+
+# Output paths are checked before anything is computed.
+
+@pytest.mark.parametrize("command", ["report", "threshold"])
+def test_output_folder_naming_a_file_is_refused_at_once(command, tmp_path, no_computation,
+                                                        capsys):
+    # report computed everything, then raised FileExistsError
+    existing = tmp_path / "report"
+    existing.write_text("not a folder")
+    assert main([command, "-o", str(existing)]) == 2
+    err = _one_line(capsys.readouterr().err)
+    assert 'option -o "' in err and "is a file" in err
+    assert existing.read_text() == "not a folder"
+
+
+@pytest.mark.parametrize("command", ["map", "optimize"])
+def test_output_image_naming_a_folder_is_refused_at_once(command, tmp_path, no_computation,
+                                                         capsys):
+    # map computed the map, then failed to rename its image onto the folder
+    folder = tmp_path / "map.png"
+    folder.mkdir()
+    assert main([command, str(FILM_GIVEN), "-o", str(folder)]) == 2
+    err = _one_line(capsys.readouterr().err)
+    assert 'option -o "' in err and "is a folder" in err
+
+
+@pytest.mark.skipif(os.name != "posix" or os.geteuid() == 0,
+                    reason="the superuser may write into any folder")
+def test_output_folder_not_writable_is_refused_at_once(tmp_path, no_computation, capsys):
+    locked = tmp_path / "locked"
+    locked.mkdir(mode=0o500)
+    try:
+        assert main(["report", "-o", str(locked / "report")]) == 2
+    finally:
+        locked.chmod(0o700)
+    err = _one_line(capsys.readouterr().err)
+    assert 'option -o "' in err and "not writable" in err
+
+
+# Exit statuses 3 (the solver could not answer), 4 (internal error), 130 (Ctrl-C).
+
+@pytest.mark.parametrize("exc", [
+    ConvergenceError("the equilibrium search did not converge", residual=1e-3, iterations=50),
+    JournalContact(time=0.01, node=3, film_thickness=1e-7, limit=2e-7),
+    MemoryError("Unable to allocate 21.6 GiB for an array with shape (1000, 1000, 2900)"),
+], ids=["convergence", "contact", "memory"])
+def test_a_solver_that_cannot_answer_exits_3_in_one_line(exc, monkeypatch, capsys):
+    # a ConvergenceError in threshold or report ended in a traceback with status 1
+    def fail(self):
+        raise exc
+
+    monkeypatch.setattr(Study, "check", fail)
+    assert main(["check", str(FILM_GIVEN)]) == 3
+    err = _one_line(capsys.readouterr().err)
+    assert err.startswith("stabkit: the solver could not answer: ")
+    if isinstance(exc, ConvergenceError):
+        assert "residual 0.001 after 50 iterations" in err
+    assert str(exc).split(":")[0] in err
+
+
+def test_an_internal_error_exits_4_with_please_report(monkeypatch, capsys):
+    def fail(self):
+        raise RuntimeError("an unexpected state")
+
+    monkeypatch.setattr(Study, "check", fail)
+    assert main(["check", str(FILM_GIVEN)]) == 4
+    err = _one_line(capsys.readouterr().err)
+    name = load_design(FILM_GIVEN).name
+    assert err == (f'stabkit: internal error in check on design "{name}": RuntimeError: an '
+                   f"unexpected state; please report it (run with --debug for the "
+                   f"traceback)\n")
+
+
+def test_debug_lets_the_exception_propagate(monkeypatch):
+    def fail(self):
+        raise RuntimeError("an unexpected state")
+
+    monkeypatch.setattr(Study, "check", fail)
+    with pytest.raises(RuntimeError, match="an unexpected state"):
+        main(["--debug", "check", str(FILM_GIVEN)])
+
+
+def test_ctrl_c_prints_interrupted_and_exits_130(monkeypatch, capsys):
+    def interrupt(self):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(Study, "check", interrupt)
+    try:
+        status = main(["check", str(FILM_GIVEN)])
+    except KeyboardInterrupt:
+        pytest.fail("KeyboardInterrupt propagated (a traceback in the shell)")
+    assert status == 130
+    assert capsys.readouterr().err == "stabkit: interrupted\n"
+
+
+def test_help_lists_the_exit_statuses(capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["--help"])
+    assert stop.value.code == 0
+    out = capsys.readouterr().out
+    assert "exit status:" in out and "--debug" in out
+    for status in ("0", "1", "2", "3", "4", "130"):
+        assert f"\n  {status} " in out
+
+
+# The terminal: a closed pipe and an ASCII stdout.
+
+def test_closed_pipe_is_silent():
+    # stabkit check | head -1 printed a BrokenPipeError traceback
+    child = subprocess.Popen([sys.executable, "-m", "stabkit.cli", "--quiet", "check",
+                              str(FILM_GIVEN)], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE)
+    child.stdout.close()                # the reader has gone before the first line
+    err = child.stderr.read().decode()
+    child.stderr.close()
+    assert child.wait(timeout=120) == 0
+    assert err == ""
+
+
+def test_ascii_stdout_gets_escaped_text(tmp_path, monkeypatch):
+    # "µ" on an ASCII stdout raised UnicodeEncodeError
+    text = FILM_GIVEN.read_text(encoding="utf-8")
+    design = tmp_path / "micro.toml"
+    design.write_text(text.replace('name = "', 'name = "10 µm clearance: ', 1), encoding="utf-8")
+    stdout = io.TextIOWrapper(io.BytesIO(), encoding="ascii")
+    monkeypatch.setattr(sys, "stdout", stdout)
+    assert main(["check", str(design)]) == 0
+    assert b"design: 10 \\xb5m clearance: " in stdout.buffer.getvalue()
+
+
+# Design files as people have them.
+
+def test_utf8_file_with_a_byte_order_mark_is_read(tmp_path, capsys):
+    # Notepad's UTF-8 with BOM was "invalid TOML"
+    bom = tmp_path / "notepad.toml"
+    bom.write_text(FILM_GIVEN.read_text(encoding="utf-8"), encoding="utf-8-sig")
+    assert bom.read_bytes().startswith(b"\xef\xbb\xbf")
+    assert main(["check", str(bom)]) == 0
+    assert "result: pass" in capsys.readouterr().out
+
+
+def test_an_empty_design_argument_is_invalid_input(no_computation, capsys):
+    # stabkit check "$DESIGN" with DESIGN unset checked the bundled example: pass, exit 0
+    assert main(["check", ""]) == 2
+    err = _one_line(capsys.readouterr().err)
+    assert "design file: an empty path was given" in err
+
+
+def test_a_path_with_a_newline_is_a_path(tmp_path, capsys):
+    # a str holding a newline was parsed as TOML text
+    odd = tmp_path / "two\nlines.toml"
+    odd.write_text(FILM_GIVEN.read_text(encoding="utf-8"), encoding="utf-8")
+    assert load_design(str(odd)).source == str(odd)
+    assert main(["check", str(odd)]) == 0
+    capsys.readouterr()
+    assert main(["check", str(tmp_path / "no\nsuch.toml")]) == 2
+    err = _one_line(capsys.readouterr().err)
+    assert "not found" in err and "no\\nsuch.toml" in err
