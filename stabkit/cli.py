@@ -251,6 +251,7 @@ def _report(study: Study, folder: Path) -> int:
 
 def _threshold(study: Study, folder: Path, as_json: bool) -> int:
     design = study.design
+    study.point         # a load the film cannot carry is refused first, as by check
     import matplotlib
     matplotlib.use("Agg")
     summary = study.threshold()

@@ -191,3 +191,33 @@ def test_a_path_with_a_newline_is_a_path(tmp_path, capsys):
     assert main(["check", str(tmp_path / "no\nsuch.toml")]) == 2
     err = _one_line(capsys.readouterr().err)
     assert "not found" in err and "no\\nsuch.toml" in err
+
+
+def test_threshold_refuses_a_load_the_film_cannot_carry_as_check_does(tmp_path, capsys):
+    # check said "operating.load: ... no static equilibrium" (exit 2), threshold ended in a
+    # ConvergenceError traceback
+    text = bundled_example("lobed_elliptical").read_text(encoding="utf-8")
+    for old, new in [('type = "elliptical"', 'type = "offset_halves"'),
+                     ("preload = 0.25", "preload = 0.99"), ('"3.547 kg"', '"1000 kg"'),
+                     ('load = "150 N"', 'load = "2500 N"')]:
+        text = text.replace(old, new)
+    design = tmp_path / "overloaded.toml"
+    design.write_text(text, encoding="utf-8")
+    assert main(["check", str(design)]) == 2
+    from_check = _one_line(capsys.readouterr().err)
+    assert main(["threshold", str(design), "-o", str(tmp_path)]) == 2
+    from_threshold = _one_line(capsys.readouterr().err)
+    assert "operating.load: the bearing finds no static equilibrium" in from_threshold
+    assert from_threshold.split(" (residual")[0] == from_check.split(" (residual")[0]
+
+
+def test_a_crashing_input_ends_in_one_line_and_a_documented_status(tmp_path, capsys):
+    # a support damping of 1e308 N s/m ended in a LinAlgError traceback with status 1, the
+    # status of a failing rule
+    design = tmp_path / "huge.toml"
+    design.write_text(FILM_GIVEN.read_text(encoding="utf-8").replace(
+        '"17 N s/m"', '"1e308 N s/m"'), encoding="utf-8")
+    status = main(["check", str(design)])
+    err = capsys.readouterr().err
+    assert status in (2, 3, 4) and "Traceback" not in err
+    assert err.splitlines()[-1].startswith("stabkit: ")
