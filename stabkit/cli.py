@@ -50,7 +50,7 @@ exit status:
   1    fail: a rule fails, unstable at the design speed, no support found
   2    invalid input: the design file, an option or an output path (one line naming it)
   3    a solver could not answer: no equilibrium, no convergence or out of memory
-       (one line with the residual and the iterations)
+       (one line; the residual and the iterations of a method that did not converge)
   4    an internal error: one line naming the command and the design; please report it
        (--debug shows the traceback)
   130  interrupted (Ctrl-C)
