@@ -123,7 +123,7 @@ class CoefficientTable:
             ax.axhline(0, color="0.7", lw=0.6)
             ax.legend(fontsize=8)
         if self.name:
-            axes[0].set_title(self.name, fontsize=10)
+            axes[0].set_title(self.name, fontsize=10, parse_math=False)
         return axes
 
 

@@ -206,12 +206,14 @@ class CampbellDiagram:
                          np.concatenate([s, s.conj()], axis=1))
 
     def to_dict(self) -> dict:
-        """Plain-Python form for JSON."""
+        """Plain-Python form for JSON; ``overdamped`` is True where the eigenvalue is real
+        (a non-oscillating mode), whose log decrement is None."""
         return {"speeds_rpm": (self.speeds * _RPM).tolist(),
                 "frequencies_Hz": self.frequencies.tolist(),
                 "damping_ratios": self.damping_ratios.tolist(),
                 "log_decrements": np.where(np.isfinite(self.log_decrements),
-                                           self.log_decrements, None).tolist()}
+                                           self.log_decrements, None).tolist(),
+                "overdamped": (self.eigenvalues.imag == 0).tolist()}
 
     def plot(self, ax=None, colour: str = "log_decrement"):
         """Frequencies against speed, coloured by the log decrement or the damping ratio.

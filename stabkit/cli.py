@@ -22,7 +22,6 @@ and exits with status 2.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from pathlib import Path
@@ -34,6 +33,7 @@ from .files import save_figure
 from .progress import show_progress
 from .rules import DesignCheck
 from .study import FLEXIBLE_MODES, Study
+from .textout import clean_text, strict_json
 
 __all__ = ["main"]
 
@@ -65,15 +65,15 @@ def _bearing_json(study: Study) -> dict | None:
 
 
 def _print_check(chk: DesignCheck, bearing: str | None = None) -> None:
-    print(f"design: {chk.name}")
+    print(f"design: {clean_text(chk.name)}")
     if bearing:
         print(bearing)
     width = max(len(r.rule) for r in chk.results)
     for r in chk.results:
         line = f"  {_STATUS_MARK[r.status]:<6} {r.rule:<{width}}  {_fmt(r.value):>9}  {r.limit}"
-        print(line + (f"  ({r.note})" if r.note else ""))
+        print(clean_text(line + (f"  ({r.note})" if r.note else "")))
     for n in chk.notes:
-        print(f"  note: {n}")
+        print(f"  note: {clean_text(n)}")
     print("result: " + ("pass" if chk.passed else "FAIL"))
 
 
@@ -154,14 +154,14 @@ def _optimize(study: Study, args) -> int:
         import matplotlib
         matplotlib.use("Agg")
         ax = best.plot()
-        ax.figure.suptitle(design.name, fontsize=9)
+        ax.figure.suptitle(clean_text(design.name), fontsize=9, parse_math=False)
         _write_atomic(ax.figure, Path(args.output))
     rpm = 30 / math.pi
     if args.json:
-        print(json.dumps({"design": design.name, "speeds_rpm": (speeds * rpm).tolist(),
-                          **best.to_dict()}, indent=2, default=float))
+        print(strict_json({"design": design.name, "speeds_rpm": (speeds * rpm).tolist(),
+                           **best.to_dict()}))
     else:
-        print(f"design: {design.name}")
+        print(f"design: {clean_text(design.name)}")
         print(f"  status: {best.status}: {best.message}")
         print(f"  best support: k_e = {best.k_e * 1e-6:.4g} N/um, c_e = {best.c_e:.4g} N s/m "
               f"(K_e = {best.K_e:.4g}, C_e = {best.C_e:.4g} of the film at "
@@ -192,7 +192,7 @@ def _report(study: Study, folder: Path) -> int:
     report = build_report(study.run())
     folder.mkdir(exist_ok=True)
     html_path, json_path = write_report(report, folder)
-    print(f"design: {study.design.name}")
+    print(f"design: {clean_text(study.design.name)}")
     for line in report.summary_lines():
         print(f"  {line}")
     print(f"wrote {html_path} and {json_path} ({report.data['elapsed_s']:.1f} s)")
@@ -214,13 +214,13 @@ def _threshold(study: Study, folder: Path, as_json: bool) -> int:
         figures = {"campbell.png": diagram.plot()}
     figures["root_locus.png"] = diagram.root_locus().plot()
     for name, ax in figures.items():
-        ax.figure.suptitle(design.name, fontsize=9)
+        ax.figure.suptitle(clean_text(design.name), fontsize=9, parse_math=False)
         _write_atomic(ax.figure, folder / name)
     if as_json:
-        print(json.dumps({"design": design.name, **summary.to_dict(),
-                          "figures": [str(folder / n) for n in figures]}, indent=2))
+        print(strict_json({"design": design.name, **summary.to_dict(),
+                           "figures": [str(folder / n) for n in figures]}))
     else:
-        print(f"design: {design.name}")
+        print(f"design: {clean_text(design.name)}")
         for line in summary.lines():
             print(f"  {line}")
         print(f"wrote {', '.join(str(folder / n) for n in figures)}")
@@ -240,7 +240,7 @@ def _run(argv: list[str] | None) -> int:
             out = chk.to_dict()
             if study.equilibrium is not None:
                 out["bearing"] = _bearing_json(study)
-            print(json.dumps(out, indent=2))
+            print(strict_json(out))
         else:
             _print_check(chk, _bearing_line(study))
         return 0 if chk.passed else 1
@@ -249,7 +249,7 @@ def _run(argv: list[str] | None) -> int:
         import matplotlib
         matplotlib.use("Agg")
         ax = iso.plot()
-        ax.figure.suptitle(design.name, fontsize=9)
+        ax.figure.suptitle(clean_text(design.name), fontsize=9, parse_math=False)
         _write_atomic(ax.figure, Path(args.output))
         K, C, z = iso.optimum
         print(f"wrote {args.output}: least-stable damping {study.check().zeta_design:.4g} at "
@@ -269,9 +269,9 @@ def _run(argv: list[str] | None) -> int:
                else modes.supported.to_dict(), "rigid": modes.rigid.to_dict()}
         if study.equilibrium is not None:
             out["bearing"] = _bearing_json(study)
-        print(json.dumps(out, indent=2))
+        print(strict_json(out))
         return 0
-    print(f"design: {design.name}")
+    print(f"design: {clean_text(design.name)}")
     if study.equilibrium is not None:
         print(_bearing_line(study))
     if modes.supported is not None:
@@ -284,10 +284,10 @@ def _flexible_modes(study: Study, modes, as_json: bool) -> int:
     """The lowest modes of a flexible rotor on its films at the design speed."""
     design = study.design
     if as_json:
-        print(json.dumps({"design": design.name, "flexible": [
-            {**m.mode.to_dict(), "frequency_Hz": m.frequency} for m in modes]}, indent=2))
+        print(strict_json({"design": design.name, "flexible": [
+            {**m.mode.to_dict(), "frequency_Hz": m.frequency} for m in modes]}))
         return 0
-    print(f"design: {design.name}")
+    print(f"design: {clean_text(design.name)}")
     _print_modes(f"the flexible rotor on {study.flexible_system.film_model} at "
                  f"{design.speed * 30 / math.pi:,.0f} rpm ({FLEXIBLE_MODES} lowest modes):",
                  [m.mode for m in modes])

@@ -362,7 +362,8 @@ class FECampbell:
         return np.sort(w0 - d[i, k] * (w1 - w0) / (d[i + 1, k] - d[i, k]))
 
     def to_dict(self) -> dict:
-        """Plain-Python form for JSON."""
+        """Plain-Python form for JSON; a frequency is None where fewer modes oscillate (its
+        whirl is "none")."""
         f = self.frequencies
         return {"speeds_rpm": (self.speeds * _RPM).tolist(),
                 "frequencies_Hz": np.where(np.isfinite(f), f, None).tolist(),

@@ -326,6 +326,7 @@ class FlexibleStability(OnsetMargin):
             "design_modes": {"modes": [{"frequency_Hz": m.frequency,
                                         "damping_ratio": m.mode.damping_ratio,
                                         "log_decrement": m.mode.log_decrement,
+                                        "overdamped": m.mode.damped_freq == 0,
                                         "whirl": m.mode.whirl} for m in modes]},
             "critical_speeds_rpm": (self.critical_speeds * _RPM).tolist(),
             "campbell": self.campbell.to_dict(), "elapsed_s": self.elapsed,

@@ -225,7 +225,9 @@ class Certificate:
                     and m["lyapunov"] > _GRAM_MIN)
 
     def to_dict(self) -> dict:
-        """Summary for JSON (the matrices are left out)."""
+        """Summary for JSON (the matrices are left out); in ``min_eigenvalues`` an
+        infinite margin (null in strict JSON) means the certificate has no matrix of that
+        kind."""
         return {"kind": self.kind, "level": self.level, "scope": self.scope,
                 "vertices": self.vertices, "verified": self.verified,
                 "min_eigenvalues": dict(self.min_eigenvalues)}
@@ -323,7 +325,9 @@ class SupportDesign:
     seed_map: IsoDampingMap = field(repr=False, default=None)
 
     def to_dict(self) -> dict:
-        """Summary for JSON."""
+        """Summary for JSON; ``certified`` is NaN (null in strict JSON) at an operating
+        point without a verified certificate, and then ``status`` ("stalled" or "not
+        stabilisable within the bounds") and ``message`` say why."""
         return {"objective": self.objective, "status": self.status, "K_e": self.K_e,
                 "C_e": self.C_e, "k_e": self.k_e, "c_e": self.c_e, "value": self.value,
                 "damping": self.damping.tolist(), "decay_rate": self.decay_rate.tolist(),

@@ -29,7 +29,6 @@ from __future__ import annotations
 import base64
 import html
 import io
-import json
 import platform
 import time
 from dataclasses import dataclass, field
@@ -42,7 +41,8 @@ from .design import Design
 from .errors import InputError
 from .files import replacing
 from .flexible import FlexibleStability
-from .study import FilmsOverSpeed, StudyResult, jsonable
+from .study import FilmsOverSpeed, StudyResult
+from .textout import strict_json
 from .version import __version__
 
 __all__ = ["Report", "build_report", "write_report"]
@@ -112,8 +112,10 @@ class Report:
         return self.result.design
 
     def to_json(self) -> str:
-        """The numbers as JSON."""
-        return json.dumps(jsonable(self.data), indent=2, allow_nan=False)
+        """The numbers as strict JSON (:func:`stabkit.textout.strict_json`): a number that
+        is not finite is null, with its meaning in a field beside it and its path under
+        ``"unknown"``."""
+        return strict_json(self.data)
 
     def html(self) -> str:
         """The report as one self-contained HTML page."""

@@ -33,6 +33,7 @@ from .errors import InputError
 from .maps import RULE_BOX, IsoDampingMap, iso_damping_map_si
 from .models import DimensionlessGroups, RotorBearingSystem
 from .stability import ModalAnalysis, modal_analysis
+from .textout import clean_text
 
 __all__ = ["RULES", "DEFAULT_LIMITS", "rule_box", "RuleResult", "evaluate_rules", "DesignCheck",
            "check_design", "SEVERITIES"]
@@ -284,23 +285,25 @@ class DesignCheck:
         """JUnit XML: one test case per rule, for a CI pipeline's test report.
 
         A failing rule is a ``<failure>``, a rule turned off or not applicable is
-        ``<skipped>``, and advice passes with the advice in ``<system-out>``.
+        ``<skipped>``, and advice passes with the advice in ``<system-out>``. Control
+        characters of the texts (the design's name) are written as visible escapes
+        (:func:`stabkit.textout.clean_text`), so the XML is well-formed.
         """
         from xml.etree import ElementTree as ET
 
         failures = sum(r.status == "fail" for r in self.results)
         skipped = sum(r.status in ("off", "n/a") for r in self.results)
-        suite = ET.Element("testsuite", name=f"stabkit design rules: {self.name}",
+        suite = ET.Element("testsuite", name=f"stabkit design rules: {clean_text(self.name)}",
                            tests=str(len(self.results)), failures=str(failures),
                            errors="0", skipped=str(skipped))
         for r in self.results:
             case = ET.SubElement(suite, "testcase", classname="stabkit.rules", name=r.rule)
             value = "n/a" if r.value is None else f"{r.value:.6g}"
-            text = f"{r.description}: value {value}, limit {r.limit}" + (
-                f" ({r.note})" if r.note else "")
+            text = clean_text(f"{r.description}: value {value}, limit {r.limit}" + (
+                f" ({r.note})" if r.note else ""))
             if r.status == "fail":
                 ET.SubElement(case, "failure", message=text, type="DesignRule").text = \
-                    f"source: {r.source}"
+                    clean_text(f"source: {r.source}")
             elif r.status in ("off", "n/a"):
                 ET.SubElement(case, "skipped", message=f"{r.status}: {text}")
             elif r.status == "advice":

@@ -87,11 +87,13 @@ class Mode:
                 f"log decrement {self.log_decrement:.4g}")
 
     def to_dict(self) -> dict:
-        """Plain-Python form for JSON."""
+        """Plain-Python form for JSON; ``overdamped`` is True for a non-oscillating mode (a
+        real eigenvalue, no damped frequency), whose log decrement is infinite (null in strict
+        JSON)."""
         return {"eigenvalue": [self.eigenvalue.real, self.eigenvalue.imag],
                 "natural_freq": self.natural_freq, "damped_freq": self.damped_freq,
                 "damping_ratio": self.damping_ratio, "log_decrement": self.log_decrement,
-                "whirl": self.whirl}
+                "overdamped": self.damped_freq == 0, "whirl": self.whirl}
 
 
 @dataclass(frozen=True)

@@ -60,12 +60,13 @@ from .progress import progress
 from .rules import DesignCheck, check_design, rule_box
 from .speed import SpeedDependentSystem
 from .stability import ModalAnalysis, modal_analysis
+from .textout import strict_data
 from .threshold import ThresholdSummary, threshold_summary
 from .transient import TransientModel
 from .units import format_quantity
 
 __all__ = ["ANALYSES", "FLEXIBLE_MODES", "DesignPoint", "FilmsOverSpeed", "StudyModes", "Study",
-           "StudyResult", "jsonable", "run"]
+           "StudyResult", "run"]
 
 ANALYSES = ("modes", "check", "threshold", "map", "optimize", "nonlinear_check")
 """The analyses a study runs, in the order :meth:`Study.run` runs them."""
@@ -730,38 +731,5 @@ class StudyResult:
                **{k: None if v is None else v.to_dict() for k, v in parts.items()},
                "impedance_fit_error": self.impedance_fit_error,
                "warnings": list(self.warnings), "elapsed": self.elapsed}
-        unknown: list[dict] = []
-        out = jsonable(raw, unknown)
-        out["unknown"] = unknown
-        return out
+        return strict_data(raw)
 
-
-def jsonable(value: Any, unknown: list[dict] | None = None, path: str = "") -> Any:
-    """Plain JSON values: numpy scalars and arrays to Python, a non-finite float to None.
-
-    Parameters
-    ----------
-    value : Any
-        Dicts, lists, tuples, numpy arrays and scalars, and JSON values.
-    unknown : list, optional
-        Receives ``{"path": ..., "reason": ...}`` for each non-finite float replaced.
-    path : str
-        Where ``value`` sits, as ``unknown`` names it ("threshold/margin").
-    """
-    if isinstance(value, dict):
-        return {str(k): jsonable(v, unknown, f"{path}/{k}") for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [jsonable(v, unknown, f"{path}[{i}]") for i, v in enumerate(value)]
-    if isinstance(value, np.ndarray):
-        return jsonable(value.tolist(), unknown, path)
-    if isinstance(value, (np.floating, float)):
-        if np.isfinite(value):
-            return float(value)
-        if unknown is not None:
-            unknown.append({"path": path, "reason": f"not a finite number ({value})"})
-        return None
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, np.bool_):
-        return bool(value)
-    return value

@@ -21,7 +21,7 @@ PACKAGE = ROOT / "stabkit"
 #: (dotted names under ``stabkit``; ``name.*`` stands for a package and its modules).
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("shared helpers", ("errors", "units", "progress", "files", "threads", "roots", "limits",
-                        "version")),
+                        "version", "textout")),
     ("hardware", ("fluids", "film.geometry", "film.coefficients", "film.impedance", "rotor",
                   "fe")),
     ("design", ("schema", "design")),

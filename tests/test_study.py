@@ -14,7 +14,8 @@ from stabkit.errors import InputError
 from stabkit.examples import bundled_example
 from stabkit.flexible import FlexibleSpeedSystem
 from stabkit.speed import SpeedDependentSystem
-from stabkit.study import ANALYSES, Study, StudyResult, jsonable, run
+from stabkit.study import ANALYSES, Study, StudyResult, run
+from stabkit.textout import jsonable
 from stabkit.threshold import ThresholdSummary
 
 
