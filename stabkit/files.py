@@ -33,7 +33,7 @@ import shutil
 import signal
 import tempfile
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 __all__ = ["replacing", "write_text", "save_figure"]
@@ -110,6 +110,12 @@ def _commit(temps: list[Path], finals: list[Path], backups: list[Path]) -> None:
         raise
 
 
+def _remove(folders: Iterable[Path]) -> None:
+    """Remove the temporary ``folders`` and what is in them, where they still exist."""
+    for folder in folders:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
 @contextlib.contextmanager
 def replacing(*paths: str | os.PathLike) -> Iterator[list[str]]:
     """Temporary files for ``paths``, renamed onto them together when the block ends.
@@ -155,11 +161,11 @@ def replacing(*paths: str | os.PathLike) -> Iterator[list[str]]:
             for tmp in temps:
                 open(tmp, "x").close()
             yield [str(tmp) for tmp in temps]
-            with _signals_held():
+            with _signals_held():        # a signal held comes after the cleaning up
                 _commit(temps, finals, backups)
+                _remove(work.values())
         finally:
-            for folder in work.values():
-                shutil.rmtree(folder, ignore_errors=True)
+            _remove(work.values())
 
 
 def write_text(path: str | os.PathLike, text: str) -> Path:

@@ -173,3 +173,30 @@ def test_sigterm_while_writing_leaves_no_temporary_files(tmp_path):
     proc.stdout.close()
     assert {p.name: p.read_text() for p in tmp_path.iterdir()} == old
     assert status == 128 + signal.SIGTERM
+
+
+def test_sigterm_between_the_renames_waits_for_the_pair(tmp_path):
+    """SIGTERM arriving between the two renames killed the process with a new
+    report.html beside the old report.json."""
+    old = _old_pair(tmp_path)
+    script = textwrap.dedent(f"""
+        import os, signal
+        from pathlib import Path
+        from stabkit.files import replacing
+        folder = Path({str(tmp_path)!r})
+        replace = os.replace
+
+        def terminated_after(src, dst):
+            replace(src, dst)
+            os.kill(os.getpid(), signal.SIGTERM)
+
+        os.replace = terminated_after
+        with replacing(folder / "report.html", folder / "report.json") as temps:
+            for tmp, text in zip(temps, ("new html", "new json")):
+                Path(tmp).write_text(text)
+    """)
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    status = subprocess.run([sys.executable, "-c", script], env=env, timeout=60).returncode
+    assert {p.name: p.read_text() for p in tmp_path.iterdir()} == {
+        **old, "report.html": "new html", "report.json": "new json"}
+    assert status == 128 + signal.SIGTERM
