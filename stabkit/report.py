@@ -42,7 +42,7 @@ from .errors import InputError
 from .files import replacing
 from .flexible import FlexibleStability
 from .study import FilmsOverSpeed, StudyResult
-from .textout import strict_json
+from .textout import clean_text, strict_json
 from .version import __version__
 
 __all__ = ["Report", "build_report", "write_report"]
@@ -293,7 +293,8 @@ figcaption { font-size: 0.85rem; color: #333; }
 
 
 def _e(text) -> str:
-    return html.escape(str(text))
+    """``text`` for HTML: escaped, its control characters visible (``clean_text``)."""
+    return html.escape(clean_text(str(text)))
 
 
 def _num(v, fmt: str = ".4g") -> str:
@@ -575,8 +576,10 @@ def _page(report: Report) -> str:
 def write_report(report: Report, folder) -> tuple[Path, Path]:
     """Write ``report.html`` and ``report.json`` into ``folder``, atomically.
 
-    Both files are written to temporary files in the folder first and renamed into place
-    only when both are complete, so a failure leaves no partial report.
+    Both files are written into a temporary folder inside ``folder`` first and renamed
+    into place as a pair only when both are complete (:func:`stabkit.files.replacing`), so
+    a failure, SIGINT or SIGTERM leaves the previous pair (or none) and no temporary files;
+    the other files of ``folder`` are kept.
 
     Returns
     -------
