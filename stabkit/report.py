@@ -29,7 +29,6 @@ from __future__ import annotations
 import base64
 import html
 import io
-import json
 import platform
 import time
 from dataclasses import dataclass, field
@@ -42,7 +41,8 @@ from .design import Design
 from .errors import InputError
 from .files import replacing
 from .flexible import FlexibleStability
-from .study import FilmsOverSpeed, StudyResult, jsonable
+from .study import FilmsOverSpeed, StudyResult
+from .textout import clean_text, strict_json
 from .version import __version__
 
 __all__ = ["Report", "build_report", "write_report"]
@@ -112,8 +112,10 @@ class Report:
         return self.result.design
 
     def to_json(self) -> str:
-        """The numbers as JSON."""
-        return json.dumps(jsonable(self.data), indent=2, allow_nan=False)
+        """The numbers as strict JSON (:func:`stabkit.textout.strict_json`): a number that
+        is not finite is null, with its meaning in a field beside it and its path under
+        ``"unknown"``."""
+        return strict_json(self.data)
 
     def html(self) -> str:
         """The report as one self-contained HTML page."""
@@ -329,7 +331,8 @@ figcaption { font-size: 0.85rem; color: #333; }
 
 
 def _e(text) -> str:
-    return html.escape(str(text))
+    """``text`` for HTML: escaped, its control characters visible (``clean_text``)."""
+    return html.escape(clean_text(str(text)))
 
 
 def _num(v, fmt: str = ".4g") -> str:
@@ -611,8 +614,10 @@ def _page(report: Report) -> str:
 def write_report(report: Report, folder) -> tuple[Path, Path]:
     """Write ``report.html`` and ``report.json`` into ``folder``, atomically.
 
-    Both files are written to temporary files in the folder first and renamed into place
-    only when both are complete, so a failure leaves no partial report.
+    Both files are written into a temporary folder inside ``folder`` first and renamed
+    into place as a pair only when both are complete (:func:`stabkit.files.replacing`), so
+    a failure, SIGINT or SIGTERM leaves the previous pair (or none) and no temporary files;
+    the other files of ``folder`` are kept.
 
     Returns
     -------
