@@ -594,6 +594,9 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise InputError(f"{source}: invalid TOML: {err}.") from None
+    except RecursionError:
+        raise InputError(f"{source}: invalid TOML: arrays or tables nested too deeply for "
+                         f"a design file.") from None
     check_sections(data)
     values, variants = field_values(data)
     speed = values["operating.speed"]

@@ -45,9 +45,10 @@ def film_memory(grid) -> float:
     """Estimated peak memory of a film solve on ``grid`` [bytes].
 
     The film's matrix has n_theta n_z unknowns and a band of 2 n_z + 1 (the zig-zag order
-    of the oil film, the reverse Cuthill-McKee order of the gas film); a solve holds about
-    six such bands of doubles (factors, right-hand sides, the perturbation): measured 3.6 to
-    5.6 times one band for oil and gas films of 5,000 to 80,000 cells.
+    of the oil film, the reverse Cuthill-McKee order of the gas film); a solve holds up to
+    about eight such bands of doubles (factors, right-hand sides, the perturbation): its
+    peak of traced allocations measured 6.5 times one band for an oil film of 20,000
+    cells, its resident memory 3.6 to 5.7 times for oil and gas films of 5,000 to 80,000.
 
     Parameters
     ----------
@@ -55,7 +56,7 @@ def film_memory(grid) -> float:
         Cells around the circumference and over half the length.
     """
     n_theta, n_z = (int(n) for n in grid)
-    return 6.0 * 8.0 * n_theta * n_z * (2 * n_z + 1)
+    return 8.0 * 8.0 * n_theta * n_z * (2 * n_z + 1)
 
 
 def check_film_grid(name: str, grid) -> None:

@@ -3,8 +3,7 @@ exhaust the machine (issue 14: [1000, 1000] took 21.6 GB before the kernel kille
 the gas film's grid advice stays inside the grid a design file may have."""
 
 import re
-import subprocess
-import sys
+import tracemalloc
 
 import pytest
 
@@ -22,7 +21,7 @@ def with_grid(grid: str) -> str:
 
 
 def test_a_grid_that_would_exhaust_the_machine_is_refused_when_read():
-    with pytest.raises(InputError, match=r"^bearing\.grid: \[1000, 1000\] needs about 89\.5 GiB"
+    with pytest.raises(InputError, match=r"^bearing\.grid: \[1000, 1000\] needs about [\d.]+ GiB"
                                          r".*e\.g\. \[1000, \d+\]\.$") as info:
         parse_design(with_grid("[1000, 1000]"))
     suggested = [int(n) for n in re.findall(r"\[(\d+), (\d+)\]\.$", str(info.value))[0]]
@@ -39,17 +38,18 @@ def test_the_python_api_refuses_the_same_grid():
 
 
 def test_the_memory_estimate_bounds_a_measured_solve():
-    """The estimate is above the peak memory of a real solve (measured in a fresh process:
-    about 170 MB on [200, 100], where the estimate says 184 MB), and within a factor of two
-    of it, so the limit refuses what would not fit without refusing what would."""
-    code = ("import resource; from stabkit import *; r0 = resource.getrusage("
-            "resource.RUSAGE_SELF).ru_maxrss; JournalBearing(BearingGeometry.plain(0.05, 0.1, "
-            "100e-6), Oil.iso_vg(32), grid=(200, 100)).equilibrium((0.0, -2000.0), 300.0); "
-            "print((resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - r0) * 1024)")
-    used = float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                                check=True).stdout)
-    estimate = film_memory((200, 100))
-    assert used <= estimate <= 2 * used
+    """The estimate is above the peak of the allocations of a real solve (tracemalloc, which
+    numpy reports to) and within a factor of two of it, so the limit refuses what would not
+    fit without refusing what would."""
+    bearing = JournalBearing(BearingGeometry.plain(0.05, 0.1, 100e-6), Oil.iso_vg(32),
+                             grid=(200, 100))
+    tracemalloc.start()
+    try:
+        bearing.equilibrium((0.0, -2000.0), 300.0)
+        used = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert used <= film_memory((200, 100)) <= 2 * used
 
 
 def test_gas_grid_advice_stays_within_the_schema():

@@ -1,0 +1,17 @@
+"""Seeded mutated design files through the command line (scripts/fuzz_designs.py): every
+case ends with a documented exit status, no traceback, a field named in every input error,
+strict JSON and within its time; 300 cases here, 5,000 or more with the script."""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+
+from fuzz_designs import run, summary  # noqa: E402
+
+
+def test_three_hundred_mutated_designs(tmp_path):
+    outcomes = run(300, tmp_path, seed=2026)
+    bad = [o for o in outcomes if o.problems]
+    assert not bad, summary(outcomes)
+    assert {o.status for o in outcomes} >= {0, 2}
