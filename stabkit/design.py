@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 import os
 import tomllib
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -342,7 +343,8 @@ def _fluid(form: str, values: dict[str, Any], data: dict) -> Oil | Gas:
     if form == "dynamic":
         return Oil(values["lubricant.viscosity"], density)
     if form == "kinematic":
-        return Oil.from_kinematic(values["lubricant.kinematic_viscosity"], density)
+        return _oil_of_density(lambda: Oil.from_kinematic(
+            values["lubricant.kinematic_viscosity"], density), data)
     grade, temperature = values["lubricant.iso_vg"], values["lubricant.temperature"]
     nu_100 = values["lubricant.viscosity_100C"]
     at_40 = abs(temperature - (40.0 + 273.15)) < 1e-9
@@ -356,7 +358,18 @@ def _fluid(form: str, values: dict[str, Any], data: dict) -> Oil | Gas:
                          f"{quote(raw_value(data, 'lubricant.viscosity_100C'))} is not below the "
                          f"{grade} cSt at 40 degC of ISO VG {grade}; expected the kinematic "
                          f"viscosity at 100 degC, which is smaller.")
-    return Oil.iso_vg(grade, temperature, density, nu_100)
+    return _oil_of_density(lambda: Oil.iso_vg(grade, temperature, density, nu_100), data)
+
+
+def _oil_of_density(make: Callable[[], Oil], data: dict) -> Oil:
+    """An oil whose dynamic viscosity is its kinematic viscosity times lubricant.density:
+    an out-of-range product is named by the density the user wrote."""
+    try:
+        return make()
+    except InputError as err:
+        raise InputError(f"lubricant.density: {quote(raw_value(data, 'lubricant.density'))} "
+                         f"gives an oil out of range ({err}); expected the density of an "
+                         f"oil, e.g. \"870 kg/m^3\".") from None
 
 
 def _geometry(kind: str, values: dict[str, Any], data: dict) -> BearingGeometry:
