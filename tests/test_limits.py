@@ -100,6 +100,6 @@ def test_an_overload_states_the_force_the_film_carried():
 def test_a_density_that_makes_the_oil_out_of_range_is_named():
     """Found by the design-file fuzzer: a tiny lubricant.density made the dynamic viscosity
     0 Pa s, and the message named "oil viscosity", a key the file does not have."""
-    text = OIL_DESIGN.replace('density = "863 kg/m^3"', 'density = "1e-300 kg/m^3"')
-    with pytest.raises(InputError, match=r'^lubricant\.density: "1e-300 kg/m\^3" gives an oil'):
+    text = OIL_DESIGN.replace('density = "863 kg/m^3"', 'density = "5e-324 kg/m^3"')
+    with pytest.raises(InputError, match=r'^lubricant\.density: "5e-324 kg/m\^3" gives an oil'):
         parse_design(text)
