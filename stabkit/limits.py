@@ -7,7 +7,7 @@ import numpy as np
 
 from .errors import InputError, matrix2
 
-__all__ = ["MAX_FILM_MEMORY", "MAX_GRID_CELLS", "MAX_SUPPORT_STIFFNESS", "check_film_grid", "film_memory",
+__all__ = ["MAX_FILM_MEMORY", "MAX_SUPPORT_STIFFNESS", "check_film_grid", "film_memory",
            "support_stiffness_matrix"]
 
 #: Stiffest support accepted [N/m]: a 100 mm steel cube in compression, E A / L = 2e10 N/m,
@@ -31,10 +31,6 @@ def support_stiffness_matrix(value) -> np.ndarray:
                          "rigid mount leave out the bush and support.")
     return k
 
-
-#: Most cells of a film grid in one direction (around the circumference, or over half the
-#: length) that a design file may ask for.
-MAX_GRID_CELLS = 1000
 
 #: Largest estimated memory of one film solve [bytes] (:func:`film_memory`): 2 GiB, so that a
 #: design runs on an ordinary workstation; a larger grid is refused before it is solved.

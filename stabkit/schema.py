@@ -25,7 +25,8 @@ import numpy as np
 
 from .errors import InputError
 from .fluids import ISO_VG_GRADES, Gas
-from .limits import MAX_GRID_CELLS, MAX_SUPPORT_STIFFNESS
+from .film.mesh import MAX_GRID_CELLS
+from .limits import MAX_SUPPORT_STIFFNESS
 from .units import KINDS, Kind, format_quantity, parse_quantity, quote
 
 __all__ = ["Field", "Section", "SECTIONS", "SCHEMA", "RULE_NAMES", "LIMIT_NAMES",

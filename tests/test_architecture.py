@@ -22,8 +22,8 @@ PACKAGE = ROOT / "stabkit"
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("shared helpers", ("errors", "units", "progress", "files", "threads", "roots", "limits",
                         "version", "textout")),
-    ("hardware", ("fluids", "film.geometry", "film.coefficients", "film.impedance", "rotor",
-                  "fe")),
+    ("hardware", ("fluids", "film.geometry", "film.mesh", "film.coefficients", "film.impedance",
+                  "rotor", "fe")),
     ("design", ("schema", "design")),
     ("film", ("film", "film.*", "bearing", "support")),
     ("models", ("models", "models.*")),
@@ -174,15 +174,10 @@ def test_no_import_cycle():
     assert not cycles, f"import cycles: {cycles}"
 
 
-#: What may drive the command line in-process: its tests and its fuzzer.
-CLI_DRIVERS = ("scripts/fuzz_designs.py",)
-
-
 def test_nothing_imports_the_command_line():
     users = sorted({f"{p.relative_to(ROOT)}:{line}" for p in _all_python_files()
                     for line, target, _ in imports(p, _module_or_none(p)) if target == "cli"
-                    and p.name != "cli.py" and "tests" not in p.parts
-                    and p.relative_to(ROOT).as_posix() not in CLI_DRIVERS})
+                    and p.name != "cli.py" and "tests" not in p.parts})
     assert not users, f"imports of stabkit.cli: {users}"
 
 

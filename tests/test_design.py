@@ -962,7 +962,7 @@ def test_reading_a_design_imports_no_solver():
     (stabkit.bearing, stabkit.film.incompressible), no transient, no model or analysis."""
     import ast
 
-    allowed = {"errors", "units", "fluids", "limits", "schema", "film.geometry",
+    allowed = {"errors", "units", "fluids", "limits", "schema", "film.geometry", "film.mesh",
                "film.coefficients", "fe"}
     for name in ("design", "schema"):
         tree = ast.parse((ROOT / "stabkit" / f"{name}.py").read_text(encoding="utf-8"))

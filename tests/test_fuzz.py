@@ -1,13 +1,8 @@
-"""Seeded mutated design files through the command line (scripts/fuzz_designs.py): every
+"""Seeded mutated design files through the command line (tests/fuzz_designs.py): every
 case ends with a documented exit status, no traceback, a field named in every input error,
 strict JSON and within its time; 300 cases here, 5,000 or more with the script."""
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-
-from fuzz_designs import run, summary  # noqa: E402
+from fuzz_designs import run, summary
 
 
 def test_three_hundred_mutated_designs(tmp_path):

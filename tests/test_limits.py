@@ -11,7 +11,8 @@ from stabkit import BearingGeometry, Gas, InputError, JournalBearing, Oil
 from stabkit.design import parse_design
 from stabkit.examples import bundled_example
 from stabkit.film.compressible import GasFilmProblem
-from stabkit.limits import MAX_FILM_MEMORY, MAX_GRID_CELLS, film_memory
+from stabkit.film.mesh import MAX_GRID_CELLS
+from stabkit.limits import MAX_FILM_MEMORY, film_memory
 
 OIL_DESIGN = bundled_example("oil_two_axial_groove").read_text(encoding="utf-8")
 

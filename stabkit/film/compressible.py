@@ -48,11 +48,10 @@ from scipy.linalg import get_lapack_funcs
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..errors import ConvergenceError, InputError
-from ..limits import MAX_GRID_CELLS
 from .geometry import BearingGeometry
 from ..threads import one_blas_thread
 from .incompressible import FilmForce
-from .mesh import Mesh, build_mesh
+from .mesh import MAX_GRID_CELLS, Mesh, build_mesh
 
 __all__ = ["GasFilmProblem", "GasFilmSolution", "GasFilmState", "transient_forces"]
 

@@ -19,7 +19,11 @@ import numpy as np
 from ..errors import InputError
 from .geometry import TWO_PI, BearingGeometry
 
-__all__ = ["Mesh", "build_mesh"]
+__all__ = ["MAX_GRID_CELLS", "Mesh", "build_mesh"]
+
+#: Most cells of a film grid in one direction (around the circumference, or over half the
+#: length) that a design file may ask for.
+MAX_GRID_CELLS = 1000
 
 
 @dataclass(frozen=True)

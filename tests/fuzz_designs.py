@@ -1,6 +1,7 @@
 """Mutated design files through the command line, in-process.
 
-Run:  PYTHONPATH=. python scripts/fuzz_designs.py [N]     (N cases, 300 by default)
+Run:  PYTHONPATH=. python tests/fuzz_designs.py [N]     (N cases, 300 by default; the tests
+run 300 of them, tests/test_fuzz.py)
 
 Each case takes a bundled design, applies one seeded mutation (a deleted key, a value of
 the wrong type, zero, negative, NaN, inf, huge or tiny numbers, wrong or unknown units, odd
