@@ -362,14 +362,13 @@ def _fluid(form: str, values: dict[str, Any], data: dict) -> Oil | Gas:
 
 
 def _oil_of_density(make: Callable[[], Oil], data: dict) -> Oil:
-    """An oil whose dynamic viscosity is its kinematic viscosity times lubricant.density:
-    an out-of-range product is named by the density the user wrote."""
+    """An oil whose dynamic viscosity is its kinematic viscosity (at its temperature) times
+    lubricant.density: an out-of-range result is named by the section the user wrote."""
     try:
         return make()
     except InputError as err:
-        raise InputError(f"lubricant.density: {quote(raw_value(data, 'lubricant.density'))} "
-                         f"gives an oil out of range ({err}); expected the density of an "
-                         f"oil, e.g. \"870 kg/m^3\".") from None
+        raise InputError(f"lubricant: the kinematic viscosity, temperature and density "
+                         f"given make an oil out of range ({err}).") from None
 
 
 def _geometry(kind: str, values: dict[str, Any], data: dict) -> BearingGeometry:

@@ -815,8 +815,35 @@ def _parse(raw: Any, kind: str, name: str) -> float:
     return parse_quantity(raw, QUANTITY_KINDS[kind], name)
 
 
+#: The magnitudes [SI] a non-zero value of each kind may have in a design file: wide enough
+#: for any machine (a 1 nm film to a 100 m shaft, a 1 ug part to a 10,000 t rotor, a steel's
+#: Young's modulus), narrow enough that no computation overflows or underflows on them.
+PHYSICAL_RANGE: dict[str, tuple[float, float]] = {
+    "length": (1e-9, 100.0), "mass": (1e-9, 1e7), "stiffness": (1e-6, 1e13),
+    "damping": (1e-9, 1e9), "speed": (1e-6, 1e7), "frequency": (1e-6, 1e7),
+    "dynamic_viscosity": (1e-7, 1e3), "kinematic_viscosity": (1e-9, 1.0),
+    "density": (1e-3, 3e4), "pressure": (1e-3, 1e13), "temperature": (1.0, 2000.0),
+    "angle": (1e-9, 100.0), "time": (1e-12, 1e6), "power": (1e-9, 1e12),
+    "dimensionless": (1e-12, 1e12), "force": (1e-12, 1e10), "rate": (1e-12, 1e9),
+    "unbalance": (1e-12, 1e3),
+}
+
+
+def _physical(field: Field, value: float, name: str, raw: Any) -> None:
+    """Refuse a value that is not finite or whose magnitude lies outside
+    :data:`PHYSICAL_RANGE`, in the field's own unit."""
+    lo, hi = PHYSICAL_RANGE.get(field.kind, (0.0, math.inf))
+    if math.isfinite(value) and (value == 0 or lo <= abs(value) <= hi):
+        return
+    unit = field.unit or QUANTITY_KINDS[field.kind].si_unit
+    raise InputError(f"{name}: {quote(raw)} is out of range; expected {field.noun} of "
+                     f"magnitude {format_quantity(lo, unit)} to {format_quantity(hi, unit)} "
+                     f"(or 0 where the field allows it).")
+
+
 def _quantity(field: Field, raw: Any, name: str, check_range: bool = True) -> float:
     value = _parse(raw, field.kind, name)
+    _physical(field, value, name, raw)
     if check_range and not field.contains(value):
         raise _out_of_range(field, name, raw)
     return value

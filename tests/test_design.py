@@ -357,7 +357,7 @@ def test_unknown_severity():
     ('damping = "17 N s/m"', 'damping = "0 N s/m"'),
     ('k_cross = "0.077 N/um"', 'k_cross = "-0.077 N/um"'),
     ("bearings = 2", "bearings = 1"),
-    ('mass = "6.67 g"', 'mass = "1e-12 g"'),
+    ('mass = "6.67 g"', 'mass = "1e-6 g"'),     # 1 ug, the lower end of PHYSICAL_RANGE
 ])
 def test_range_limits_accepted(old, new):
     parse_design(edited(old, new))

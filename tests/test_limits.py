@@ -99,8 +99,24 @@ def test_an_overload_states_the_force_the_film_carried():
 
 
 def test_a_density_that_makes_the_oil_out_of_range_is_named():
-    """Found by the design-file fuzzer: a tiny lubricant.density made the dynamic viscosity
-    0 Pa s, and the message named "oil viscosity", a key the file does not have."""
+    """Found by the design-file fuzzer: a denormal lubricant.density made the dynamic
+    viscosity 0 Pa s, and the message named "oil viscosity", a key the file does not have;
+    the density is now refused at the boundary, in its own unit."""
     text = OIL_DESIGN.replace('density = "863 kg/m^3"', 'density = "5e-324 kg/m^3"')
-    with pytest.raises(InputError, match=r'^lubricant\.density: "5e-324 kg/m\^3" gives an oil'):
+    with pytest.raises(InputError, match=r'^lubricant\.density: "5e-324 kg/m\^3" is out of '
+                                         r'range; expected a density of magnitude '):
         parse_design(text)
+
+
+@pytest.mark.parametrize("old, new, field", [
+    ('mass = "1000 kg"', "mass = inf", "rotor.mass"),
+    ('speed = "3000 rpm"', 'speed = "5e-324 rpm"', "operating.speed"),
+    ('length = "50 mm"', 'length = "1e308 mm"', "bearing.length"),
+    ('load = "4.905 kN"', 'load = "nan kN"', "operating.load"),
+])
+def test_values_no_machine_has_are_refused_by_their_field(old, new, field):
+    """Issue 14: inf, denormal and huge values reached the solvers (LinAlgError,
+    OverflowError, ZeroDivisionError, "M_b must be a finite positive number, got inf")."""
+    assert old in OIL_DESIGN
+    with pytest.raises(InputError, match=rf"^{re.escape(field)}: "):
+        parse_design(OIL_DESIGN.replace(old, new))
