@@ -14,8 +14,8 @@ sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 from docs_output import write_page  # noqa: E402
 from stabkit.schema import (BEARING_TYPES, INTEGER_PAIR, LIST, PAIR,  # noqa: E402
-                            QUANTITY_KINDS, SCALAR, SCHEMA, SECTIONS, SEVERITIES, Field,
-                            Section)
+                            PHYSICAL_RANGE, QUANTITY_KINDS, SCALAR, SCHEMA, SECTIONS,
+                            SEVERITIES, Field, Section)
 from stabkit.units import quote  # noqa: E402
 
 EXAMPLES = [(ROOT / "stabkit" / "examples" / name, title) for name, title in (
@@ -184,12 +184,12 @@ def reference() -> str:
         "names the field as `section.key`.",
         "",
         "The film coefficients of a bearing come either from `[film]`, as numbers, or from "
-        "`[bearing]` and `[lubricant]`: the loader then solves the film "
-        "(`stabkit.bearing.JournalBearing`) and takes the linearised coefficients. An oil "
-        "film is solved for the static equilibrium of the journal under `operating.load` "
-        "at `operating.speed`; `stabkit check` and `stabkit modes` print the eccentricity "
-        "ratio and attitude angle found. If the film cannot carry the load, the error names "
-        "`operating.load`.",
+        "`[bearing]` and `[lubricant]`: reading the file only checks it, and the study "
+        "(`stabkit.study.Study`) then solves the film (`stabkit.bearing.JournalBearing`) "
+        "and takes the linearised coefficients. An oil film is solved for the static "
+        "equilibrium of the journal under `operating.load` at `operating.speed`; `stabkit "
+        "check` and `stabkit modes` print the eccentricity ratio and attitude angle found. "
+        "If the film cannot carry the load, the error names `operating.load`.",
         "",
         "A gas film (`lubricant.gas = \"air\"` or `\"helium\"`, or "
         "`lubricant.gas_viscosity`) is compressible, and its coefficients depend on the "
@@ -201,10 +201,21 @@ def reference() -> str:
         "The rotor is either a point mass in `[rotor]` or a flexible rotor in `[shaft]`: a "
         "shaft of Timoshenko elements (`stabkit.fe.FERotor`) with rigid disks, one "
         "`[[disk]]` entry each, on two equal `[bearing]` at `shaft.bearing_nodes` (nodes "
-        "numbered from 1). Its oil film is solved under the mean bearing load, half the "
-        "rotor's weight and disk forces, which the point-mass analyses use with half its "
-        "mass; a `[nonlinear_check]` integrates the whole rotor in time on the nonlinear "
-        "films (`Study.transient_model`), each bearing under its own reaction.",
+        "numbered from 1). Its film (oil, or gas with its fitted impedance) is solved "
+        "under the mean bearing load, half the rotor's weight and disk forces, which the "
+        "point-mass analyses use with half its mass; a `[nonlinear_check]` integrates the "
+        "whole rotor in time on the nonlinear oil films (`Study.transient_model`), each "
+        "bearing under its own reaction.",
+        "",
+        "Every physical value must be finite, and a value other than 0 must have a "
+        "magnitude within the range of its kind below (`stabkit.schema.PHYSICAL_RANGE`: "
+        "wide enough for any machine, narrow enough that no computation overflows), besides "
+        "the range of its field in the tables further down.",
+        "",
+        "| kind | magnitudes [SI] |",
+        "|---|---|",
+        *(f"| {QUANTITY_KINDS[kind].noun} | {lo:g} to {hi:g} "
+          f"{QUANTITY_KINDS[kind].si_unit} |" for kind, (lo, hi) in PHYSICAL_RANGE.items()),
         "",
     ]
     for section in SECTIONS:
