@@ -218,16 +218,21 @@ def _optimize(study: Study, args) -> int:
         print(f"  best support: k_e = {best.k_e * 1e-6:.4g} N/um, c_e = {best.c_e:.4g} N s/m "
               f"(K_e = {best.K_e:.4g}, C_e = {best.C_e:.4g} of the film at "
               f"{speeds[0] * rpm:,.0f} rpm)")
-        for i, (w, z, cz) in enumerate(zip(speeds, best.damping, best.certified,
-                                           strict=True)):
-            line = (f"  at {w * rpm:>11,.0f} rpm: least-stable damping ratio {z:.4g}, "
-                    f"certified >= {cz:.4g}")
+        stabilised = not best.status.startswith("not stabilisable")
+        for i, (w, z, cz, dr) in enumerate(zip(speeds, best.damping, best.certified,
+                                               best.decay_rate, strict=True)):
+            line = f"  at {w * rpm:>11,.0f} rpm: least-stable damping ratio {z:.4g}, "
+            line += (f"certified >= {cz:.4g}" if stabilised else
+                     f"growth rate {-dr:.4g} 1/s (certified decay rate >= {cz:.4g} 1/s)")
             if exact is not None and exact[i] is not None:
                 line += f"; {exact[i]:.4g} with the film solved over frequency"
             print(line)
         for cert in best.certificates:
             print(f"  certificate: {cert.kind}, level {cert.level:.4g}, "
                   f"{'verified' if cert.verified else 'NOT verified'}: {cert.scope}")
+        if not stabilised and args.within_rules:
+            print("  note: no support within the rules' box stabilises the rotor; without "
+                  "--within-rules the search covers the map's range (map.K_e, map.C_e).")
         print(f"  {best.iterations} iterations, {best.n_sdp} SDPs, {best.elapsed:.2f} s")
         if args.output:
             print(f"wrote {args.output}")

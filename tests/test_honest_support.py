@@ -42,3 +42,16 @@ def test_the_report_says_so_with_a_growth_rate_and_a_damping_ratio(result):
     assert text.endswith(f"The design has K_e = {groups.K_e:.3g}, C_e = {groups.C_e:.3g}.")
     for number in re.findall(r"damping ratio (?:of )?(-?[\d.e+-]+)", text):
         assert -1 <= float(number) <= 1
+
+
+def test_the_optimiser_prints_a_growth_rate_not_a_decay_rate_as_a_damping_ratio(capsys):
+    """Was: "least-stable damping ratio -0.2704, certified >= -1750": a decay-rate
+    certificate printed as a bound on the damping ratio."""
+    from stabkit.cli import main
+
+    assert main(["--quiet", "optimize", str(TURBO), "--within-rules"]) == 1
+    out = capsys.readouterr().out
+    assert re.search(r"growth rate [\d.]+ 1/s \(certified decay rate >= -[\d.]+ 1/s\)", out)
+    assert "no support within the rules' box stabilises the rotor" in out
+    for number in re.findall(r"damping ratio (-?[\d.e+-]+)", out):
+        assert -1 <= float(number) <= 1
