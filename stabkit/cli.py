@@ -31,6 +31,7 @@ import argparse
 import math
 import os
 import sys
+import warnings
 from pathlib import Path
 
 from .design import load_design
@@ -394,12 +395,16 @@ def main(argv: list[str] | None = None) -> int:
         print(f"stabkit: error: {_one_line(str(exc))}", file=sys.stderr)
         return 2
     name = args.design if args.design is not None else "the bundled example"
+    caught: list = []
     try:
         show_progress(not args.quiet)
         _check_output(args.command, getattr(args, "output", None))
-        design = load_design(bundled_example() if args.design is None else args.design)
-        name = design.name
-        status = _run(args, Study(design))
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always" if not args.debug else "default")
+            design = load_design(bundled_example() if args.design is None else args.design)
+            name = design.name
+            status = _run(args, Study(design))
+        _print_notes(caught)
         sys.stdout.flush()              # a closed pipe raises here, not at the exit
         return status
     except BrokenPipeError:             # the reader has gone (stabkit check | head -1)
@@ -413,9 +418,23 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as exc:
         if args.debug:
             raise
+        _print_notes(caught)
         status, message = _failure(exc, args.command, name)
         print(f"stabkit: {_one_line(message)}", file=sys.stderr)
         return status
+
+
+def _print_notes(caught: list) -> None:
+    """stabkit's own warnings (physics caveats, such as a film leaving the laminar regime)
+    as one ``note:`` line each on stderr; numerical warnings of the libraries are not
+    shown (``--debug`` shows every warning as Python does)."""
+    seen = set()
+    for w in caught:
+        text = _one_line(str(w.message))
+        if issubclass(w.category, UserWarning) and w.category.__module__.startswith(
+                "stabkit") and text not in seen:
+            seen.add(text)
+            print(f"stabkit: note: {text}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -221,3 +221,17 @@ def test_a_crashing_input_ends_in_one_line_and_a_documented_status(tmp_path, cap
     err = capsys.readouterr().err
     assert status in (2, 3, 4) and "Traceback" not in err
     assert err.splitlines()[-1].startswith("stabkit: ")
+
+
+def test_physics_caveats_are_one_note_line_and_no_python_warning(tmp_path, capsys):
+    """Issue 14: Python warnings reached stderr ("bearing.py:219: FlowRegimeWarning: ...",
+    and the source line under it); a physics caveat is one ``note:`` line."""
+    text = bundled_example("oil_two_axial_groove").read_text(encoding="utf-8")
+    path = tmp_path / "fast.toml"
+    path.write_text(text.replace('speed = "3000 rpm"', 'speed = "100000 rpm"'),
+                    encoding="utf-8")
+    main(["--quiet", "check", str(path)])
+    err = capsys.readouterr().err
+    assert "Warning" not in err
+    notes = [line for line in err.splitlines() if line.startswith("stabkit: note: ")]
+    assert len(notes) == 1 and "Taylor vortices" in notes[0]
