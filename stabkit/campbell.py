@@ -89,14 +89,10 @@ class RootLocus:
 
     Examples
     --------
-    The eigenvalues as the support damping moves:
-
-    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
-    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
-    ...                              support_stiffness=0.04e6, support_damping=17.0)
-    >>> locus = support_root_locus(spindle, "damping", np.geomspace(1.0, 100.0, 4))
-    >>> locus.loci.shape[0]
-    4
+    >>> locus = RootLocus("damping", "N s/m", np.array([1.0, 10.0]),
+    ...                   np.array([[-1 + 5j], [-3 + 5j]]))
+    >>> sorted(locus.to_dict())[:4]
+    ['design', 'imag', 'parameter', 'real']
     """
 
     parameter: str
@@ -169,13 +165,12 @@ class CampbellDiagram:
 
     Examples
     --------
-    >>> def system_at(speed):
-    ...     film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.5 * 200.0 * speed,
-    ...                                       c_direct=200.0)
-    ...     return RotorBearingSystem(1.0, film)
-    >>> c = campbell_diagram(system_at, np.linspace(100.0, 3000.0, 5))
-    >>> c.frequencies.shape[0], bool(c.damping_ratios[-1].min() < 0 < c.damping_ratios[0].min())
-    (5, True)
+    Eigenvalues against speed; a root crossing the imaginary axis changes the sign of its
+    damping ratio:
+
+    >>> c = CampbellDiagram(np.array([0.0, 100.0]), np.array([[-1 + 10j], [1 + 10j]]))
+    >>> c.damping_ratios.ravel().round(4)
+    array([ 0.0995, -0.0995])
     """
 
     speeds: np.ndarray

@@ -218,12 +218,11 @@ class Design:
 
     Examples
     --------
-    A bundled design, read and validated (nothing is solved while reading):
+    Values in SI: the bundled spindle's speed in rad/s, shown in rpm:
 
     >>> from stabkit.examples import bundled_example
-    >>> design = load_design(bundled_example("spindle_film_given"))
-    >>> design.rotor_mass, design.bearings, design.film.k_direct      # kg, -, N/m
-    (0.00667, 2, 472000.0)
+    >>> round(load_design(bundled_example("spindle")).speed * 30 / np.pi)
+    500000
     """
 
     name: str

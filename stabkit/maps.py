@@ -59,13 +59,9 @@ class IsoDampingMap:
 
     Examples
     --------
-    The least-stable damping ratio over the support's (K_e, C_e), seed Fig. 4:
-
-    >>> m = iso_damping_map(M_b=0.1, kappa=0.16, zeta_n=0.04, points=30)
-    >>> m.zeta.shape
-    (30, 30)
-    >>> bool(m.optimum[2] > 0)
-    True
+    >>> m = iso_damping_map(0.1, 0.5, 0.05, points=20)
+    >>> round(m.stable_fraction, 3)
+    0.343
     """
 
     K_e: np.ndarray

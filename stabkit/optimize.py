@@ -287,16 +287,9 @@ class SupportDesign:
 
     Examples
     --------
-    The best support of the spindle within bounds, with a certificate:
-
-    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
-    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
-    ...                              support_stiffness=0.04e6, support_damping=17.0)
-    >>> best = design_support_si(spindle, k_e=(0.01e6, 0.2e6), c_e=(3.0, 60.0))
-    >>> best.status, bool(best.value > modal_analysis(spindle.model()).least_stable.damping_ratio)
-    ('ok', True)
-    >>> all(c.verify() for c in best.certificates)
-    True
+    >>> res = design_support(0.1, (0.5, 0.05))
+    >>> res.to_dict()["status"], len(res.certificates)
+    ('ok', 1)
     """
 
     objective: str

@@ -78,11 +78,13 @@ class RuleResult:
 
     Examples
     --------
-    The support rules of Waumans et al. (2011) on the dimensionless groups:
+    On a rigid mount the support rules do not apply:
 
-    >>> g = DimensionlessGroups(kappa=0.16, zeta_n=0.04, M_b=0.22, K_e=0.085, C_e=5.7)
-    >>> [(r.rule, r.status) for r in evaluate_rules(g)][:3]
-    [('bush_mass_ratio', 'fail'), ('support_stiffness_ratio', 'pass'), ('support_damping_ratio', 'pass')]
+    >>> groups = DimensionlessGroups(kappa=0.1, zeta_n=0.06)
+    >>> [(r.rule, r.status) for r in evaluate_rules(groups)]  # doctest: +NORMALIZE_WHITESPACE
+    [('bush_mass_ratio', 'n/a'), ('support_stiffness_ratio', 'n/a'),
+     ('support_damping_ratio', 'n/a'), ('cross_coupling_ratio', 'pass'),
+     ('rigid_support_criterion', 'pass')]
     """
 
     rule: str
@@ -235,12 +237,12 @@ class DesignCheck:
 
     Examples
     --------
-    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
-    >>> spindle = RotorBearingSystem(3.335e-3, film, bush_mass=0.74e-3,
-    ...                              support_stiffness=0.04e6, support_damping=17.0)
-    >>> check = check_design(spindle, points=30)
-    >>> check.passed, [r.status for r in check.results if r.rule == "bush_mass_ratio"]
-    (False, ['fail'])
+    A check as JUnit XML for a CI job:
+
+    >>> chk = check_design(RotorBearingSystem(1.0, FilmCoefficients.isotropic(1e6, 0.0, 200.0)),
+    ...                    points=10)
+    >>> chk.passed, chk.to_junit().startswith("<?xml")
+    (True, True)
     """
 
     results: list[RuleResult]

@@ -359,13 +359,11 @@ class RigidRotorThreshold:
 
     Examples
     --------
-    The mass at which a rigid rotor on an isotropic film reaches the threshold: the
-    whirl frequency is k_cross / c_direct and m_crit = k_direct / whirl_freq**2.
+    The whirl frequency is k_cross / c_direct and the critical mass k_direct / whirl^2:
 
-    >>> film = FilmCoefficients.isotropic(k_direct=0.472e6, k_cross=0.077e6, c_direct=3.0)
-    >>> t = rigid_rotor_threshold(film)
-    >>> round(t.whirl_freq, 3), round(t.critical_mass * 1e3, 4)
-    (25666.667, 0.7165)
+    >>> t = rigid_rotor_threshold(FilmCoefficients.isotropic(1e6, 1e5, 100.0))
+    >>> t.whirl_freq, t.critical_mass, t.stable(0.5), t.stable(2.0)
+    (1000.0, 1.0, True, False)
     """
 
     k_equivalent: float
@@ -534,15 +532,8 @@ class ThresholdSpeed:
 
     Examples
     --------
-    The speed at which a system of speed-dependent coefficients becomes unstable:
-
-    >>> def system_at(speed):
-    ...     film = FilmCoefficients.isotropic(k_direct=1e6, k_cross=0.5 * 200.0 * speed,
-    ...                                       c_direct=200.0)
-    ...     return RotorBearingSystem(1.0, film)
-    >>> t = threshold_speed(system_at, (100.0, 10000.0))
-    >>> round(t.speed, 3), round(t.whirl_ratio, 6)
-    (2000.0, 0.5)
+    >>> ThresholdSpeed(2000.0, 1000.0, None, (1900.0, 2100.0), 10).whirl_ratio
+    0.5
     """
 
     speed: float

@@ -696,14 +696,12 @@ class StudyResult:
 
     Examples
     --------
-    The analyses a design asks for, in one picklable result with a strict-JSON form:
+    A result pickles, to be sent to another process:
 
-    >>> import json
+    >>> import pickle
     >>> from stabkit.examples import bundled_example
-    >>> result = run(load_design(bundled_example("spindle_film_given")), ["check"])
-    >>> result.check.passed
-    True
-    >>> json.loads(json.dumps(result.to_dict(), allow_nan=False))["check"]["passed"]
+    >>> result = Study(load_design(bundled_example("spindle_film_given"))).run(["check"])
+    >>> pickle.loads(pickle.dumps(result)).check.passed
     True
     """
 

@@ -89,14 +89,12 @@ class ThresholdSummary(OnsetMargin):
 
     Examples
     --------
-    Oil whip of a heavy rotor on a plain bearing: the onset at a whirl of half the speed.
+    The summary of a design's threshold, from its study:
 
-    >>> bearing = JournalBearing(BearingGeometry.plain(0.05, 0.1, 100e-6), Oil.iso_vg(32),
-    ...                          grid=(48, 4))
-    >>> system = SpeedDependentSystem(bearing, 50.0, load=(0.0, -2000.0))
-    >>> summary = threshold_summary(system, 300.0, (50.0, 3000.0), campbell_points=5)
-    >>> summary.stable_at_design_speed, round(summary.threshold.whirl_ratio, 1)
-    (True, 0.5)
+    >>> from stabkit.examples import bundled_example
+    >>> study = Study(load_design(bundled_example("oil_two_axial_groove")))
+    >>> study.threshold(campbell_points=5).stable_at_design_speed
+    True
     """
 
     design_speed: float
