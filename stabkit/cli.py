@@ -37,7 +37,7 @@ from pathlib import Path
 from .design import load_design
 from .errors import ConvergenceError, InputError, JournalContact
 from .examples import bundled_example
-from .files import save_figure
+from .files import replacing, save_figure
 from .progress import show_progress
 from .rules import DesignCheck
 from .study import FLEXIBLE_MODES, Study
@@ -268,9 +268,10 @@ def _threshold(study: Study, folder: Path, as_json: bool) -> int:
         diagram = summary.campbell
         figures = {"campbell.png": diagram.plot()}
     figures["root_locus.png"] = diagram.root_locus().plot()
-    for name, ax in figures.items():
-        ax.figure.suptitle(clean_text(design.name), fontsize=9, parse_math=False)
-        _write_atomic(ax.figure, folder / name)
+    with replacing(*(folder / name for name in figures)) as temps:   # the pair, or neither
+        for tmp, ax in zip(temps, figures.values(), strict=True):
+            ax.figure.suptitle(clean_text(design.name), fontsize=9, parse_math=False)
+            ax.figure.savefig(tmp, format="png", dpi=130, bbox_inches="tight")
     if as_json:
         print(strict_json({"design": design.name, **summary.to_dict(),
                            "figures": [str(folder / n) for n in figures]}))
@@ -298,15 +299,17 @@ def _run(args: argparse.Namespace, study: Study) -> int:
             _print_check(chk, _bearing_line(study))
         return 0 if chk.passed else 1
     if args.command == "map":
-        iso = study.map()
+        iso, chk = study.map(), study.check()
         import matplotlib
         matplotlib.use("Agg")
-        ax = iso.plot()
+        ax = chk.plot()
         ax.figure.suptitle(clean_text(design.name), fontsize=9, parse_math=False)
         _write_atomic(ax.figure, Path(args.output))
         K, C, z = iso.optimum
-        print(f"wrote {args.output}: least-stable damping {study.check().zeta_design:.4g} at "
-              f"the design point, optimum {z:.4g} at K_e = {K:.3g}, C_e = {C:.3g}")
+        there = ("" if chk.governing is None else
+                 f" of {chk.governing.model} ({chk.zeta_constant_coefficients:.4g} on the map)")
+        print(f"wrote {args.output}: least-stable damping ratio {chk.zeta_design:.4g} at the "
+              f"design point{there}, {z:.4g} at the map optimum K_e = {K:.3g}, C_e = {C:.3g}")
         return 0
     if args.command == "threshold":
         return _threshold(study, Path(args.output), args.json)

@@ -291,6 +291,7 @@ class FlexibleStability(OnsetMargin):
                "critical speeds: " + (", ".join(f"{w * rpm:,.0f} rpm ({w / (2 * np.pi):.4g} "
                                                 f"Hz)" for w in crit) or "none")]
         out += self.onset_lines("" if th.stable_range else _describe(self.critical_mode))
+        out.append(th.search_line())
         m = self.least_stable
         out.append(f"at the design speed: least-stable mode {m.mode.whirl} whirl at "
                    f"{m.frequency:.5g} Hz, damping ratio {m.mode.damping_ratio:.4g}; "
@@ -322,6 +323,7 @@ class FlexibleStability(OnsetMargin):
                 "frequency_Hz": crit.frequency, "whirl": crit.mode.whirl,
                 "description": _describe(crit)},
             "margin": self.margin, "margin_is_lower_bound": th.stable_range,
+            "search": th.search_dict(),
             "stable_at_design_speed": self.stable_at_design_speed,
             "design_modes": {"modes": [{"frequency_Hz": m.frequency,
                                         "damping_ratio": m.mode.damping_ratio,

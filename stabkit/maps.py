@@ -118,7 +118,8 @@ class IsoDampingMap:
                 "k_direct": self.k_direct, "c_direct": self.c_direct,
                 "elapsed": self.elapsed, "method": self.method}
 
-    def plot(self, ax=None, levels=None, rules: bool = True, hardware=None):
+    def plot(self, ax=None, levels=None, rules: bool = True, hardware=None,
+             design_label: str = "design"):
         """Lines of equal damping in the style of the seed's Fig. 4.
 
         Parameters
@@ -132,6 +133,8 @@ class IsoDampingMap:
         hardware : SupportHardware, optional
             On a dimensional map: the stiffness options (e.g. O-ring preloads) as vertical
             lines, the damper oils as horizontal ones, labelled, with a dot where they meet.
+        design_label : str
+            Legend entry of the design point (e.g. with its damping ratio).
 
         Returns
         -------
@@ -168,7 +171,7 @@ class IsoDampingMap:
                 label=f"optimum ζ = {zo:.3f}")
         if self.design_point is not None:
             kd, cd = self.design_point
-            ax.plot(kd * sx, cd * sy, "o", color="k", ms=7, label="design")
+            ax.plot(kd * sx, cd * sy, "o", color="k", ms=7, label=design_label)
         if hardware is not None:
             self._plot_hardware(ax, hardware)
         if self.dimensional:

@@ -177,10 +177,10 @@ def _warnings(result: StudyResult) -> list[str]:
     if design.fe_rotor is not None:
         out.append("Flexible rotor: the stability answers, the threshold and the Campbell "
                    "diagram are those of the FE rotor on the eight coefficients of each "
-                   "bearing at its own static reaction; the design rules (the support rules, "
-                   "the rigid-support criterion and their 'stability' row) use the point-mass "
-                   "model of half the rotor mass on one film at the mean bearing load, as the "
-                   "rules are defined.")
+                   "bearing at its own static reaction, and so is the 'stability' row of the "
+                   "design rules; the other rules (the support rules and the rigid-support "
+                   "criterion) use the point-mass model of half the rotor mass on one film at "
+                   "the mean bearing load, as the rules are defined.")
         out.append("Film coefficients against speed: the bearing at node "
                    f"{design.bearing_nodes[0] + 1}, at the static equilibrium of the flexible "
                    "rotor at each speed.")
@@ -292,7 +292,7 @@ def build_report(result: StudyResult) -> Report:
         if data["film_table"]:
             figures["film"] = _png(_film_figure(data["film_table"]))
     if check.map is not None:
-        figures["map"] = _png(check.map.plot().figure)
+        figures["map"] = _png(check.plot().figure)
     if result.optimize is not None:
         data["recommendation"] = _recommendation(result)
     notes = []
@@ -364,15 +364,10 @@ def verdict(data: dict, speed: float) -> list[tuple[str, str, str, str]]:
         Design speed [rad/s].
     """
     chk, th, rec = data["check"], data.get("threshold"), data.get("recommendation")
-    if th is not None:          # the frequency-dependent film where there is one
-        zeta = th["design_modes"]["modes"][0]["damping_ratio"]
-        how = ("of the " + th["model"].replace(" (FE)", "") if "critical_speeds_rpm" in th
-               else "with the film solved over frequency")
-    else:
-        zeta, how = chk["zeta_design"], "with the film coefficients of the design"
+    zeta = chk["zeta_design"]          # of the design's fullest model (Study.check)
     out = [("Is it stable?", "Yes" if zeta > 0 else "No",
-            f"at {speed * _RPM:,.0f} rpm: least-stable damping ratio {zeta:.4g} ({how}).",
-            "pass" if zeta > 0 else "fail")]
+            f"at {speed * _RPM:,.0f} rpm: least-stable damping ratio {zeta:.4g} (of "
+            f"{chk['zeta_model']}).", "pass" if zeta > 0 else "fail")]
     if th is not None:
         m = 100 * th["margin"]
         if th["onset_speed_rpm"] is None:

@@ -24,7 +24,7 @@ References
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -35,8 +35,8 @@ from .models import DimensionlessGroups, RotorBearingSystem
 from .stability import ModalAnalysis, modal_analysis
 from .textout import clean_text
 
-__all__ = ["RULES", "DEFAULT_LIMITS", "rule_box", "RuleResult", "evaluate_rules", "DesignCheck",
-           "check_design", "SEVERITIES"]
+__all__ = ["RULES", "DEFAULT_LIMITS", "CONSTANT_COEFFICIENTS", "rule_box", "RuleResult",
+           "evaluate_rules", "GoverningDamping", "DesignCheck", "check_design", "SEVERITIES"]
 
 _SOURCE = "Waumans et al. (2011), section 3.1"
 
@@ -220,6 +220,55 @@ def evaluate_rules(groups: DimensionlessGroups, zeta_min: float | None = None,
     return out
 
 
+CONSTANT_COEFFICIENTS = "the point mass on the film coefficients of the design point"
+"""The model of the rules' groups and the iso-damping map, in words."""
+
+
+@dataclass(frozen=True)
+class GoverningDamping:
+    """The least-stable damping ratio that decides whether the design is stable, and the
+    model that gives it.
+
+    The rules' groups and the iso-damping map use the point mass on constant film
+    coefficients (:data:`CONSTANT_COEFFICIENTS`); where the design has a fuller model (a
+    gas film solved over frequency, a flexible rotor), that model's damping governs.
+
+    Attributes
+    ----------
+    damping_ratio : float
+        Least-stable damping ratio at the design point [-], in [-1, 1].
+    growth_rate : float
+        Largest real part of the model's eigenvalues [1/s]; positive when unstable.
+    model : str
+        The model, in words (e.g. "the flexible rotor (FE) on its films").
+
+    Examples
+    --------
+    >>> GoverningDamping(0.05, -120.0, CONSTANT_COEFFICIENTS).stable
+    True
+    """
+
+    damping_ratio: float
+    growth_rate: float
+    model: str
+
+    @property
+    def stable(self) -> bool:
+        """True when every eigenvalue lies in the open left half-plane."""
+        return self.growth_rate < 0
+
+    @classmethod
+    def of_modes(cls, modes: ModalAnalysis, model: str) -> GoverningDamping:
+        """The least-stable damping ratio and the growth rate of a modal analysis."""
+        return cls(modes.least_stable.damping_ratio, float(np.max(modes.eigenvalues.real)),
+                   model)
+
+    def to_dict(self) -> dict:
+        """Plain-Python form for JSON."""
+        return {"damping_ratio": self.damping_ratio, "growth_rate_per_s": self.growth_rate,
+                "model": self.model}
+
+
 @dataclass(frozen=True)
 class DesignCheck:
     """Design rules and the damping actually reached.
@@ -229,11 +278,17 @@ class DesignCheck:
     results : list of RuleResult
     groups : DimensionlessGroups
     modes : ModalAnalysis
-        Modes of the design.
+        Modes of the point mass on the film coefficients of the design point (the model of
+        the groups and the map).
     map : IsoDampingMap or None
         Map over the support (None for a rigid mount).
     name : str
         Design name.
+    notes : list of str
+        What the rules' results alone do not say.
+    governing : GoverningDamping or None
+        The damping that decides the stability rule, when it comes from a fuller model
+        than :attr:`modes` (None: that of :attr:`modes`).
 
     Examples
     --------
@@ -251,6 +306,7 @@ class DesignCheck:
     map: IsoDampingMap | None
     name: str = ""
     notes: list[str] = field(default_factory=list)
+    governing: GoverningDamping | None = None
 
     @property
     def passed(self) -> bool:
@@ -258,8 +314,19 @@ class DesignCheck:
         return not any(r.status == "fail" for r in self.results)
 
     @property
+    def design_damping(self) -> GoverningDamping:
+        """The damping that decides the design's stability, with its model."""
+        return self.governing or GoverningDamping.of_modes(self.modes, CONSTANT_COEFFICIENTS)
+
+    @property
     def zeta_design(self) -> float:
-        """Least-stable damping ratio at the design point [-]."""
+        """Least-stable damping ratio at the design point, of the governing model [-]."""
+        return self.design_damping.damping_ratio
+
+    @property
+    def zeta_constant_coefficients(self) -> float:
+        """Least-stable damping ratio of the point mass on the film coefficients of the
+        design point (the model of the groups and the map) [-]."""
         return self.modes.least_stable.damping_ratio
 
     @property
@@ -277,6 +344,8 @@ class DesignCheck:
                 "groups": {"kappa": g.kappa, "zeta_n": g.zeta_n, "M_b": g.M_b,
                            "K_e": g.K_e, "C_e": g.C_e},
                 "zeta_design": self.zeta_design,
+                "zeta_model": self.design_damping.model,
+                "zeta_constant_coefficients": self.zeta_constant_coefficients,
                 "optimum": None if self.map is None else dict(
                     zip(("K_e", "C_e", "zeta"), self.map.optimum)),
                 "optimum_in_rule_box": self.optimum_in_box,
@@ -319,13 +388,17 @@ class DesignCheck:
     def plot(self, ax=None):
         """The iso-damping map with the design point, or the modes for a rigid mount."""
         if self.map is not None:
-            return self.map.plot(ax=ax)
+            label = f"design ζ = {self.zeta_design:.3f}"
+            if self.governing is not None:
+                label += f"\n({self.governing.model};\n{self.zeta_constant_coefficients:.3f} on this map)"
+            return self.map.plot(ax=ax, design_label=label)
         return self.modes.plot(ax=ax)
 
 
 def check_design(system: RotorBearingSystem, severities: dict[str, str] | None = None,
                  K_e=(0.01, 10.0), C_e=(0.1, 100.0), points=200,
-                 name: str = "", limits: dict | None = None) -> DesignCheck:
+                 name: str = "", limits: dict | None = None,
+                 governing: GoverningDamping | None = None) -> DesignCheck:
     """Check a design against the rules and report the damping reached.
 
     Parameters
@@ -342,6 +415,10 @@ def check_design(system: RotorBearingSystem, severities: dict[str, str] | None =
         Design name for the report.
     limits : dict, optional
         Rule limits that differ from :data:`DEFAULT_LIMITS`.
+    governing : GoverningDamping, optional
+        The least-stable damping of a fuller model of the design (the gas film solved over
+        frequency, the flexible rotor), which then decides the ``stability`` rule; the
+        groups and the map stay those of ``system``.
 
     Returns
     -------
@@ -358,17 +435,25 @@ def check_design(system: RotorBearingSystem, severities: dict[str, str] | None =
     """
     modes = modal_analysis(system.model())
     groups = system.groups()
-    results = evaluate_rules(groups, modes.least_stable.damping_ratio, severities, limits)
+    constant = GoverningDamping.of_modes(modes, CONSTANT_COEFFICIENTS)
+    design = governing or constant
+    results = evaluate_rules(groups, design.damping_ratio, severities, limits)
+    results[-1] = replace(results[-1], note=results[-1].note or design.model)
     notes = []
+    if governing is not None:
+        uses = "groups use" if system.rigid_support else "groups and the map use"
+        notes.append(f"the design's least-stable damping ratio {design.damping_ratio:.4g} is "
+                     f"that of {design.model}; {CONSTANT_COEFFICIENTS}, which the rules' "
+                     f"{uses}, gives {constant.damping_ratio:.4g}.")
     imap = None
     if not system.rigid_support:
         k, c = system.film.k_direct, system.film.c_direct
         imap = iso_damping_map_si(system, (K_e[0] * k, K_e[1] * k), (C_e[0] * c, C_e[1] * c),
                                   points)
         Ko, Co, zo = imap.optimum
-        notes.append(f"least-stable damping ratio {modes.least_stable.damping_ratio:.4g} at "
-                     f"the design point, {zo:.4g} at the map optimum K_e = {Ko:.3g}, "
-                     f"C_e = {Co:.3g}.")
+        notes.append(f"least-stable damping ratio on the map {constant.damping_ratio:.4g} at "
+                     f"the design point K_e = {groups.K_e:.3g}, C_e = {groups.C_e:.3g}, "
+                     f"{zo:.4g} at the map optimum K_e = {Ko:.3g}, C_e = {Co:.3g}.")
         if not (Ko <= RULE_BOX["K_e_max"] and RULE_BOX["C_e_min"] < Co < RULE_BOX["C_e_max"]):
             notes.append("the map optimum lies outside the rules' box (K_e <= 0.5, "
                          "2 < C_e < 20).")
@@ -378,4 +463,4 @@ def check_design(system: RotorBearingSystem, severities: dict[str, str] | None =
                 system.support_stiffness, system.support_stiffness[0, 0] * np.eye(2)):
             notes.append("anisotropic film or support: the groups use mean direct and skew "
                          "parts; the eigenvalues use the full matrices.")
-    return DesignCheck(results, groups, modes, imap, name, notes)
+    return DesignCheck(results, groups, modes, imap, name, notes, governing)

@@ -33,7 +33,8 @@ from .roots import damping_ratio
 __all__ = ["Mode", "ModalAnalysis", "modal_analysis", "damping_ratio",
            "RigidSupportCriterion", "rigid_support_criterion",
            "RigidRotorThreshold", "rigid_rotor_threshold", "WhirlConsistentMode",
-           "whirl_consistent_mode", "ThresholdSpeed", "threshold_speed"]
+           "whirl_consistent_mode", "NEAR_ZERO_DAMPING", "SEARCH_RESOLUTION", "ThresholdSpeed",
+           "threshold_speed"]
 
 
 @dataclass(frozen=True)
@@ -511,6 +512,15 @@ def whirl_consistent_mode(system_at, whirl_freq: float, tol: float = 1e-8,
     raise ConvergenceError("whirl frequency did not settle", change, max_iterations, nu)
 
 
+#: Damping ratio below which a local maximum of the growth rate over speed is searched
+#: more finely by :func:`threshold_speed` [-].
+NEAR_ZERO_DAMPING = 0.02
+
+#: Relative speed step to which :func:`threshold_speed` refines near a local maximum of
+#: the growth rate [-].
+SEARCH_RESOLUTION = 0.01
+
+
 @dataclass(frozen=True)
 class ThresholdSpeed:
     """Onset speed of instability.
@@ -526,9 +536,22 @@ class ThresholdSpeed:
     bracket : (float, float)
         Speeds between which the root was found [rad/s].
     evaluations : int
-        Model evaluations (grid and root finding).
+        Model evaluations (grid, refinement and root finding).
     stable_range : bool
         True when no onset was found in the range (the system is stable throughout).
+    grid_step : float
+        Relative step of the starting grid, b/a - 1 of neighbouring speeds [-].
+    resolution : float or None
+        Relative speed step reached near the local maxima of the growth rate whose damping
+        ratio came below ``near`` (below the onset, or over the range) [-]: an unstable
+        band narrower than this next to them could be missed. None when the damping ratio
+        stayed above ``near`` at every local maximum searched, where an unstable band
+        narrower than ``grid_step`` that leaves the growth rate at the grid speeds that far
+        from zero could be missed.
+    near : float
+        The damping ratio below which a local maximum of the growth rate was refined [-].
+    refined : int
+        Speeds the refinement added to the starting grid.
 
     Examples
     --------
@@ -542,21 +565,50 @@ class ThresholdSpeed:
     bracket: tuple[float, float]
     evaluations: int
     stable_range: bool = False
+    grid_step: float = float("nan")
+    resolution: float | None = None
+    near: float = NEAR_ZERO_DAMPING
+    refined: int = 0
 
     @property
     def whirl_ratio(self) -> float:
         """whirl_freq / speed at the threshold [-]."""
         return self.whirl_freq / self.speed if self.speed else np.nan
 
+    def search_line(self) -> str:
+        """How finely the search looked, in words."""
+        head = (f"search: {self.evaluations} model evaluations from a grid of step "
+                f"{100 * self.grid_step:.0f} %")
+        peaks = (f"beside the local maxima of the growth rate whose damping ratio came "
+                 f"below {self.near:g}")
+        if self.resolution is not None:
+            return (f"{head}, refined by {self.refined} speeds to a step of "
+                    f"{100 * self.resolution:.2g} % {peaks}")
+        if self.refined:
+            return f"{head}, refined by {self.refined} speeds {peaks}, which found the onset"
+        return (f"{head}; the least-stable damping ratio stayed above {self.near:g} at "
+                f"every local maximum of the growth rate, so the grid was not refined")
 
-def threshold_speed(system_at, speeds, points: int = 8, xtol: float = 1e-7
-                    ) -> ThresholdSpeed:
+    def search_dict(self) -> dict:
+        """The search's resolution for JSON."""
+        return {"evaluations": self.evaluations, "grid_step": self.grid_step,
+                "refined": self.refined, "resolution": self.resolution,
+                "near_zero_damping": self.near}
+
+
+def threshold_speed(system_at, speeds, points: int = 8, xtol: float = 1e-7, *,
+                    near: float = NEAR_ZERO_DAMPING, resolution: float = SEARCH_RESOLUTION,
+                    max_refinements: int = 40) -> ThresholdSpeed:
     """Lowest speed at which the least-stable mode loses its damping.
 
     The growth rate max Re(s) of the model is evaluated on ``points`` log-spaced speeds of
-    the range; the first interval in which it changes sign is refined by Brent's method on
-    the same growth rate, so the result does not depend on the starting grid beyond which
-    interval it picks.
+    the range. Where the growth rate has a local maximum over these speeds with a
+    least-stable damping ratio below ``near`` (it comes close to zero), the intervals on
+    either side are bisected (in log speed) until they are narrower than ``resolution``,
+    so that an unstable band between two grid speeds is not missed. The first interval in
+    which the growth rate changes sign is refined by Brent's method on the same growth
+    rate, so the result does not depend on the starting grid beyond which interval it
+    picks.
 
     Parameters
     ----------
@@ -568,10 +620,23 @@ def threshold_speed(system_at, speeds, points: int = 8, xtol: float = 1e-7
         Speeds of the starting grid (>= 2).
     xtol : float
         Relative tolerance on the threshold speed.
+    near : float
+        Least-stable damping ratio below which a local maximum of the growth rate is
+        refined [-].
+    resolution : float
+        Relative speed step to refine to [-].
+    max_refinements : int
+        Largest number of speeds added by the refinement; the resolution reached is stated
+        in the result.
 
     Returns
     -------
     ThresholdSpeed
+
+    Raises
+    ------
+    InputError
+        When the system is already unstable at the lowest speed of the range.
 
     Examples
     --------
@@ -595,20 +660,59 @@ def threshold_speed(system_at, speeds, points: int = 8, xtol: float = 1e-7
         raise InputError(f"points must be an integer >= 2, got {points}.")
     count = [0]
     with counter("threshold search", unit="speed") as bar:
-        def growth(w: float) -> float:
+        def least(w: float) -> tuple[float, float]:
+            """Growth rate [1/s] and damping ratio of the eigenvalue of largest real part."""
             count[0] += 1
             bar.update()
-            return float(np.max(np.linalg.eigvals(np.asarray(system_at(w).model().A)).real))
+            s = np.linalg.eigvals(np.asarray(system_at(w).model().A))
+            top = s[np.argmax(s.real)]
+            return float(top.real), float(-top.real / abs(top)) if top != 0 else 0.0
 
-        grid = np.geomspace(lo, hi, int(points))
-        values = [growth(w) for w in grid]
-        if values[0] > 0:
+        grid = list(np.geomspace(lo, hi, int(points)))
+        values = [least(w) for w in grid]
+        if values[0][0] > 0:
             raise InputError(f"the system is already unstable at the lowest speed "
-                             f"{lo:.6g} rad/s; start the search lower.")
-        for a, b, ga, gb in zip(grid[:-1], grid[1:], values[:-1], values[1:], strict=True):
-            if ga <= 0 < gb:
-                w = brentq(growth, a, b, xtol=xtol * a, rtol=4 * np.finfo(float).eps)
-                mode = modal_analysis(system_at(w).model()).least_stable
-                return ThresholdSpeed(float(w), mode.damped_freq, mode, (float(a), float(b)),
-                                      count[0])
-    return ThresholdSpeed(np.nan, np.nan, None, (lo, hi), count[0], stable_range=True)
+                             f"{lo * 30 / np.pi:,.6g} rpm (growth rate {values[0][0]:.4g} "
+                             f"1/s); start the search lower.")
+        step = float(grid[1] / grid[0] - 1)
+        for refinement in range(int(max_refinements) + 1):
+            g = [v[0] for v in values]
+            onset = next((i for i in range(len(g) - 1) if g[i] <= 0 < g[i + 1]), None)
+            peaks = _near_zero_peaks(values, len(g) - 1 if onset is None else onset, near)
+            beside = {i: [j for j in (i - 1, i) if 0 <= j < len(g) - 1
+                          and (onset is None or j < onset)] for i in peaks}
+            wide = [(g[i], j) for i in peaks for j in beside[i]
+                    if grid[j + 1] / grid[j] - 1 > resolution]
+            if not wide or refinement == max_refinements:
+                break
+            # the interval beside the highest peak (the nearest to instability), the wider
+            # of its two
+            _, j = max(wide, key=lambda p: (p[0], grid[p[1] + 1] / grid[p[1]]))
+            w = float(np.sqrt(grid[j] * grid[j + 1]))
+            grid.insert(j + 1, w)
+            values.insert(j + 1, least(w))
+        steps = [grid[j + 1] / grid[j] - 1 for i in peaks for j in beside[i]]
+        search = dict(grid_step=step, resolution=float(max(steps)) if steps else None,
+                      near=near, refined=len(grid) - int(points))
+        if onset is not None:
+            a, b = grid[onset], grid[onset + 1]
+            w = brentq(lambda v: least(v)[0], a, b, xtol=xtol * a,
+                       rtol=4 * np.finfo(float).eps)
+            mode = modal_analysis(system_at(w).model()).least_stable
+            return ThresholdSpeed(float(w), mode.damped_freq, mode, (float(a), float(b)),
+                                  count[0], **search)
+    return ThresholdSpeed(np.nan, np.nan, None, (lo, hi), count[0], stable_range=True,
+                          **search)
+
+
+def _near_zero_peaks(values: list[tuple[float, float]], top: int, near: float) -> list[int]:
+    """Indices up to ``top`` of the local maxima of the growth rate (higher than a
+    neighbour, not lower than either) whose damping ratio is below ``near``."""
+    g = [v[0] for v in values]
+    out = []
+    for i in range(top + 1):
+        below = [g[j] for j in (i - 1, i + 1) if 0 <= j < len(g)]
+        if all(g[i] >= b for b in below) and any(g[i] > b for b in below) \
+                and values[i][1] < near:
+            out.append(i)
+    return out

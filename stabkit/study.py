@@ -57,7 +57,7 @@ from .models import RotorBearingSystem
 from .nonlinear_check import NonlinearCheck, nonlinear_check
 from .optimize import SupportDesign, design_support_si
 from .progress import progress
-from .rules import DesignCheck, check_design, rule_box
+from .rules import DesignCheck, GoverningDamping, check_design, rule_box
 from .speed import SpeedDependentSystem
 from .stability import ModalAnalysis, modal_analysis
 from .textout import strict_data
@@ -411,16 +411,40 @@ class Study:
         return StudyModes(supported, rigid)
 
     @cached_property
+    def governing_damping(self) -> GoverningDamping | None:
+        """The least-stable damping at the design speed of the design's fullest model,
+        which decides its stability: the flexible rotor (FE) on its films, or the point
+        mass with a gas film solved over frequency (its fitted impedance); None when that
+        is the point mass on the film coefficients of the design point (an oil film or
+        ``[film]``)."""
+        d = self.design
+        if self.flexible:
+            modes = self.flexible_system.at(d.speed).modes()
+            least = min(modes.modes, key=lambda m: m.mode.damping_ratio).mode
+            return GoverningDamping(least.damping_ratio, float(np.max(modes.eigenvalues.real)),
+                                    f"the flexible rotor (FE) on "
+                                    f"{self.flexible_system.film_model}")
+        if self.bearing is not None and self.bearing.is_gas:
+            return GoverningDamping.of_modes(
+                modal_analysis(self.speed_system.at(d.speed).model()),
+                "the point mass on the gas film solved over frequency")
+        return None
+
+    @cached_property
     def _check(self) -> DesignCheck:
         d = self.design
         return check_design(self.system(), d.rules, d.map_K_e, d.map_C_e, d.map_points,
-                            name=d.name, limits=d.rule_limits)
+                            name=d.name, limits=d.rule_limits,
+                            governing=self.governing_damping)
 
     def check(self) -> DesignCheck:
         """The design rules and the damping at the design point, with the iso-damping map
-        when the design has a support (:func:`~stabkit.rules.check_design`); the
-        point-mass model, also for a flexible rotor (half its mass on one film at the mean
-        bearing load), as the rules are defined."""
+        when the design has a support (:func:`~stabkit.rules.check_design`).
+
+        The rules' groups and the map are those of the point mass on the film coefficients
+        of the design point (for a flexible rotor half its mass on one film at the mean
+        bearing load), as the rules are defined; the stability rule takes the damping of
+        the design's fullest model (:attr:`governing_damping`)."""
         return self._check
 
     def map(self) -> IsoDampingMap:

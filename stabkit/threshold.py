@@ -116,6 +116,7 @@ class ThresholdSummary(OnsetMargin):
         out = [f"design speed: {self.design_speed * rpm:,.0f} rpm; searched "
                f"{self.speed_range[0] * rpm:,.0f} to {self.speed_range[1] * rpm:,.0f} rpm"]
         out += self.onset_lines("" if th.stable_range else describe_mode(th.mode))
+        out.append(th.search_line())
         ls = self.design_modes.least_stable
         out.append(f"at the design speed: least-stable mode {ls}; "
                    + ("stable" if self.stable_at_design_speed else "UNSTABLE"))
@@ -134,6 +135,7 @@ class ThresholdSummary(OnsetMargin):
                                                           "description":
                                                           describe_mode(th.mode)},
             "margin": self.margin, "margin_is_lower_bound": th.stable_range,
+            "search": th.search_dict(),
             "stable_at_design_speed": self.stable_at_design_speed,
             "design_modes": self.design_modes.to_dict(),
             "campbell": self.campbell.to_dict(),

@@ -55,13 +55,18 @@ def test_json_against_the_designs_own_analysis(report):
     system = RotorBearingSystem(design.mass_per_bearing, study.film, design.bush_mass,
                                 design.support_stiffness, design.support_damping)
     zeta = modal_analysis(system.model()).least_stable.damping_ratio
-    assert data["check"]["zeta_design"] == pytest.approx(zeta, rel=1e-10)
+    assert data["check"]["zeta_constant_coefficients"] == pytest.approx(zeta, rel=1e-10)
     speed = study.speed_system
     w = design.speed
     frequency = modal_analysis(speed.at(w).model()).least_stable
     th = data["threshold"]
     assert th["design_modes"]["modes"][0]["damping_ratio"] == pytest.approx(
         frequency.damping_ratio, rel=1e-8)
+    # one governing number: the film solved over frequency, in the check as in the threshold
+    assert data["check"]["zeta_design"] == pytest.approx(frequency.damping_ratio, rel=1e-8)
+    stability = next(r for r in data["check"]["rules"] if r["rule"] == "stability")
+    assert stability["value"] == data["check"]["zeta_design"]
+    assert "solved over frequency" in data["check"]["zeta_model"]
     assert th["design_speed_rpm"] == pytest.approx(500000)
     rec = data["recommendation"]
     assert rec["status"] == "ok" and rec["certified"] <= rec["zeta"]
