@@ -6,12 +6,13 @@ and what a numerical method could not do (:class:`ConvergenceError`).
 
 from __future__ import annotations
 
+from numbers import Integral, Real
 from typing import Any
 
 import numpy as np
 
 __all__ = ["InputError", "ConvergenceError", "JournalContact", "finite", "matrix2", "non_negative",
-           "positive"]
+           "positive", "shown"]
 
 
 class InputError(ValueError):
@@ -97,6 +98,51 @@ class JournalContact(RuntimeError):
         self.limit = limit
 
 
+def shown(value: Any) -> str:
+    """``value`` written for a message the way a user types it, without numpy's reprs.
+
+    An integer is written as it is, a real number with six significant digits (a whole
+    number keeps its ``.0``, so that a float given for an integer shows as one), a numpy
+    scalar as the Python value it holds, a numpy array as a list, a list or a tuple item by
+    item, a string with quotes and anything else by its ``repr``.
+
+    Parameters
+    ----------
+    value : Any
+        The value given.
+
+    Returns
+    -------
+    str
+        The value as text.
+
+    Examples
+    --------
+    >>> from stabkit.errors import shown
+    >>> shown(np.float64(0.0)), shown(np.int64(3)), shown(1 / 3), shown(-2.5e-7)
+    ('0.0', '3', '0.333333', '-2.5e-07')
+    >>> shown(np.array([1, 2.5])), shown((np.float64(0.1), 2)), shown("open")
+    ('[1.0, 2.5]', '(0.1, 2)', "'open'")
+    """
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    if isinstance(value, bool):
+        return repr(value)
+    if isinstance(value, Integral):
+        return str(int(value))
+    if isinstance(value, Real):
+        text = f"{float(value):.6g}"
+        return f"{text}.0" if text.lstrip("-").isdigit() else text
+    if isinstance(value, list):
+        return f"[{', '.join(map(shown, value))}]"
+    if isinstance(value, tuple):
+        items = ", ".join(map(shown, value))
+        return f"({items},)" if len(value) == 1 else f"({items})"
+    return repr(value)
+
+
 def positive(name: str, value: Any, unit: str = "") -> float:
     """``value`` as a float, or an InputError if it is not a finite positive number.
 
@@ -110,7 +156,7 @@ def positive(name: str, value: Any, unit: str = "") -> float:
         Its unit, for the message (e.g. "Pa s").
     """
     where = f" [{unit}]" if unit else ""
-    message = f"{name} must be a finite positive number{where}, got {value!r}."
+    message = f"{name} must be a finite positive number{where}, got {shown(value)}."
     if isinstance(value, bool):
         raise InputError(message)
     try:
@@ -139,9 +185,10 @@ def non_negative(name: str, value: Any, unit: str = "") -> float:
         v = float(value)
     except (TypeError, ValueError):
         raise InputError(f"{name} must be a finite non-negative number{where}, "
-                         f"got {value!r}.") from None
+                         f"got {shown(value)}.") from None
     if not (v >= 0 and v < float("inf")):
-        raise InputError(f"{name} must be a finite non-negative number{where}, got {v!r}.")
+        raise InputError(f"{name} must be a finite non-negative number{where}, "
+                         f"got {shown(value)}.")
     return v
 
 
@@ -162,7 +209,7 @@ def finite(name: str, value: Any, unit: str) -> float:
     except (TypeError, ValueError):
         v = np.nan
     if isinstance(value, bool) or not np.isfinite(v):
-        raise InputError(f"{name} must be a finite number [{unit}], got {value!r}.")
+        raise InputError(f"{name} must be a finite number [{unit}], got {shown(value)}.")
     return v
 
 

@@ -77,7 +77,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .errors import InputError, finite, matrix2
+from .errors import InputError, finite, matrix2, shown
 from .errors import positive as _positive
 from .film.coefficients import FilmCoefficients
 
@@ -148,7 +148,7 @@ def _per_element(name: str, value, n: int) -> np.ndarray:
         else np.asarray(value, dtype=float)
     if a.shape != (n,) or not np.all(np.isfinite(a)):
         raise InputError(f"{name} must be a finite number or one per element ({n}), got "
-                         f"{value!r}.")
+                         f"{shown(value)}.")
     return a.copy()
 
 
@@ -214,7 +214,7 @@ class Shaft:
         z = np.asarray(self.nodes, dtype=float)
         if z.ndim != 1 or z.size < 2 or not np.all(np.isfinite(z)):
             raise InputError(f"shaft nodes must be at least two finite axial positions [m], "
-                             f"got {self.nodes!r}.")
+                             f"got {shown(self.nodes)}.")
         if np.any(np.diff(z) <= 0):
             raise InputError("shaft nodes must be strictly increasing axial positions [m].")
         n = z.size - 1
@@ -260,7 +260,7 @@ class Shaft:
         if isinstance(elements, bool) or not isinstance(elements, (int, np.integer)) \
                 or elements < 1:
             raise InputError(f"number of elements must be a positive integer, got "
-                             f"{elements!r}.")
+                             f"{shown(elements)}.")
         nodes = finite("shaft start", start, "m") + np.linspace(0.0, L, int(elements) + 1)
         return cls(nodes, diameter, inner_diameter, material, shear_deformation,
                    rotary_inertia)
@@ -389,7 +389,7 @@ def beam_element(length: float, bending_stiffness: float, mass_per_length: float
 def node_index(value, n_nodes: int, what: str) -> int:
     """A node index, or an InputError naming ``what`` (e.g. "bearing") and the valid range."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise InputError(f"{what} node must be an integer node index, got {value!r}.")
+        raise InputError(f"{what} node must be an integer node index, got {shown(value)}.")
     if not 0 <= value < n_nodes:
         raise InputError(f"{what} at node {value}, which does not exist: the rotor has "
                          f"nodes 0 to {n_nodes - 1}.")
@@ -428,7 +428,7 @@ class Disk:
     def __post_init__(self) -> None:
         if isinstance(self.node, bool) or not isinstance(self.node, (int, np.integer)) \
                 or self.node < 0:
-            raise InputError(f"disk node must be a non-negative integer, got {self.node!r}.")
+            raise InputError(f"disk node must be a non-negative integer, got {shown(self.node)}.")
         object.__setattr__(self, "mass", _positive("disk mass", self.mass, "kg"))
         idia = finite("disk diametral inertia", self.diametral_inertia, "kg m^2")
         ip = finite("disk polar inertia", self.polar_inertia, "kg m^2")
@@ -768,7 +768,7 @@ class FERotor:
         d = np.asarray(direction, dtype=float)
         if d.shape != (2,) or not np.all(np.isfinite(d)) or not np.linalg.norm(d) > 0:
             raise InputError(f"gravity direction must be a non-zero (x, y) pair, got "
-                             f"{direction!r}.")
+                             f"{shown(direction)}.")
         d = d / np.linalg.norm(d)
         q, L = g * self.shaft.masses_per_length, self.shaft.lengths
         planar = np.zeros(2 * self.n_nodes)
@@ -890,4 +890,4 @@ class Unbalance:
         object.__setattr__(self, "magnitude", _positive("unbalance", self.magnitude,
                                                         "kg m"))
         if not np.isfinite(self.phase):
-            raise InputError(f"unbalance phase must be finite [rad], got {self.phase!r}.")
+            raise InputError(f"unbalance phase must be finite [rad], got {shown(self.phase)}.")

@@ -34,7 +34,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from .bearing import JournalBearing
-from .errors import ConvergenceError, InputError, JournalContact, matrix2
+from .errors import ConvergenceError, InputError, JournalContact, matrix2, shown
 from .errors import positive as _positive
 from .fe import FERotor, LinearBearing, node_index
 from .film.coefficients import FilmCoefficients
@@ -281,7 +281,7 @@ def _check_grid(grid) -> tuple[int, int] | None:
             or any(isinstance(g, bool) or not isinstance(g, (int, np.integer)) for g in grid)
             or grid[0] < 12 or grid[1] < 2):
         raise InputError(f"grid must be (n_theta >= 12, n_z >= 2) integers or None, got "
-                         f"{grid!r}.")
+                         f"{shown(grid)}.")
     return int(grid[0]), int(grid[1])
 
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .campbell import CampbellDiagram
-from .errors import InputError, finite
+from .errors import InputError, finite, shown
 from .fe import COORDINATES, FERotor, LinearBearing, state_matrix
 from .fe_films import RotorOnFilms
 from .stability import Mode, damping_ratio
@@ -95,7 +95,7 @@ def fe_campbell(rotor: FERotor, speeds, bearings: Sequence[LinearBearing] | Call
         raise InputError("speeds must be at least two finite, non-negative, increasing "
                          "values [rad/s].")
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
-        raise InputError(f"count must be a positive integer, got {count!r}.")
+        raise InputError(f"count must be a positive integer, got {shown(count)}.")
     return FECampbell.from_modes(w, [
         fe_rotor_modes(rotor, speed, bearings(speed) if callable(bearings) else bearings,
                        pinned, clamped) for speed in w], count)

@@ -46,7 +46,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .errors import InputError, JournalContact
+from .errors import InputError, JournalContact, shown
 from .errors import positive as _positive
 from .fe_modes import modes_on_films
 from .film.geometry import BearingGeometry
@@ -361,12 +361,12 @@ def check_speed(model: TransientModel, duration: float, *, node: int | None = No
     j = model.bearing_nodes[0] if node is None else node
     if j not in range(model.rotor.n_nodes):
         raise InputError(f"node must be one of the rotor's nodes 0 to "
-                         f"{model.rotor.n_nodes - 1}, got {node!r}.")
+                         f"{model.rotor.n_nodes - 1}, got {shown(node)}.")
     whole = int(np.ceil(_positive("duration", duration, "s") * model.speed / (2 * np.pi)
                         - 1e-9))                 # simulate's whole revolutions
     if isinstance(revolutions, bool) or not isinstance(revolutions, (int, np.integer)) \
             or not 1 <= revolutions <= whole:
-        raise InputError(f"revolutions: {revolutions!r} asked for, but {duration:g} s is "
+        raise InputError(f"revolutions: {shown(revolutions)} asked for, but {duration:g} s is "
                          f"{whole} revolutions at {model.speed / (2 * np.pi):.4g} Hz; "
                          f"expected an integer from 1 to {whole}.")
     simulate.setdefault("start", "harmonic")

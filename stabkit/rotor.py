@@ -50,7 +50,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InputError, finite
+from .errors import InputError, finite, shown
 from .errors import positive as _positive
 
 __all__ = ["RigidRotor", "station_matrix"]
@@ -112,7 +112,7 @@ class RigidRotor:
         pos = self.bearing_positions
         if np.ndim(pos) != 1 or len(pos) != 2:
             raise InputError(f"bearing positions must be two axial positions (z_1, z_2) [m], "
-                             f"got {pos!r}.")
+                             f"got {shown(pos)}.")
         z1, z2 = (finite("bearing position", z, "m") for z in pos)
         if not z1 < z2:
             raise InputError(f"bearing positions must be distinct and ordered, z_1 < z_2 [m], "

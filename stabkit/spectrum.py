@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import InputError
+from .errors import InputError, shown
 
 __all__ = ["FullSpectrum", "Orbit", "full_spectrum", "plot_comparison"]
 
@@ -70,7 +70,7 @@ def _speed(speed) -> float | None:
         return None
     s = float(speed)
     if not (np.isfinite(s) and s > 0):
-        raise InputError(f"speed must be a finite positive number [rad/s], got {speed!r}.")
+        raise InputError(f"speed must be a finite positive number [rad/s], got {shown(speed)}.")
     return s
 
 

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InputError
+from .errors import InputError, shown
 from .fluids import Oil
 
 __all__ = ["SqueezeFilmDamper", "Elastomer", "HardwareOption", "SupportHardware"]
@@ -90,16 +90,16 @@ class SqueezeFilmDamper:
                 f = float(v)
             except (TypeError, ValueError):
                 raise InputError(f"damper {name} must be a finite positive number [m], "
-                                 f"got {v!r}.") from None
+                                 f"got {shown(v)}.") from None
             if isinstance(v, bool) or not (np.isfinite(f) and f > 0):
                 raise InputError(f"damper {name} must be a finite positive number [m], "
-                                 f"got {v!r}.")
+                                 f"got {shown(v)}.")
             object.__setattr__(self, name, f)
         if self.clearance >= 0.05 * self.radius:
             raise InputError(f"damper clearance {self.clearance:.3g} m is not small against "
                              f"the radius {self.radius:.3g} m (c/R must be below 0.05).")
         if not isinstance(self.oil, Oil):
-            raise InputError(f"damper oil must be a stabkit.fluids.Oil, got {self.oil!r}.")
+            raise InputError(f"damper oil must be a stabkit.fluids.Oil, got {shown(self.oil)}.")
         if self.ends not in _ENDS:
             raise InputError(f"damper ends must be one of 'open', 'sealed', got "
                              f"{self.ends!r}.")
@@ -124,9 +124,9 @@ class SqueezeFilmDamper:
             e = float(eps)
         except (TypeError, ValueError):
             raise InputError(f"damper eccentricity ratio must be in [0, 1), got "
-                             f"{eps!r}.") from None
+                             f"{shown(eps)}.") from None
         if not (np.isfinite(e) and 0 <= e < 1):
-            raise InputError(f"damper eccentricity ratio must be in [0, 1), got {eps!r}.")
+            raise InputError(f"damper eccentricity ratio must be in [0, 1), got {shown(eps)}.")
         return e
 
     # ------------------------------------------------------------------ closed forms
@@ -238,7 +238,7 @@ class SqueezeFilmDamper:
         if self.ends == "sealed":
             if eps != 0:
                 raise InputError(f"damper eccentricity ratio must be 0 for sealed ends "
-                                 f"(long-damper closed form), got {eccentricity!r}.")
+                                 f"(long-damper closed form), got {shown(eccentricity)}.")
             return self.long_damping()
         from .film.geometry import BearingGeometry
         from .film.incompressible import ReynoldsProblem, coefficients_at
@@ -261,7 +261,7 @@ class SqueezeFilmDamper:
         w = float(frequency)
         if not (np.isfinite(w) and w >= 0):
             raise InputError(f"squeeze frequency must be finite and >= 0, got "
-                             f"{frequency!r} rad/s.")
+                             f"{shown(frequency)} rad/s.")
         return float(self.oil.density * w * self.clearance ** 2 / self.oil.viscosity)
 
     def added_mass(self) -> float:
@@ -474,16 +474,16 @@ class SupportHardware:
         if not self.stiffness:
             raise InputError("support hardware needs at least one stiffness option.")
         for name, k in self.stiffness.items():
-            v = float(k) if isinstance(k, (int, float)) else np.nan
+            v = float(k) if isinstance(k, (int, float, np.integer)) else np.nan
             if not (np.isfinite(v) and v > 0):
                 raise InputError(f"support stiffness option {name!r} must be a finite "
-                                 f"positive number [N/m], got {k!r}.")
+                                 f"positive number [N/m], got {shown(k)}.")
         if not isinstance(self.damper, SqueezeFilmDamper):
-            raise InputError(f"damper must be a SqueezeFilmDamper, got {self.damper!r}.")
+            raise InputError(f"damper must be a SqueezeFilmDamper, got {shown(self.damper)}.")
         for name, oil in self.oils.items():
             if not isinstance(oil, Oil):
                 raise InputError(f"oil option {name!r} must be a stabkit.fluids.Oil, got "
-                                 f"{oil!r}.")
+                                 f"{shown(oil)}.")
 
     def damping(self) -> dict:
         """Oil name -> damper damping c_e with that oil [N s/m] (finite-length Reynolds

@@ -119,7 +119,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from .bearing import JournalBearing
-from .errors import ConvergenceError, InputError
+from .errors import ConvergenceError, InputError, shown
 from .errors import positive as _positive
 from .fe import FERotor, LinearBearing, Unbalance, node_index
 from .fe_films import (TRANSIENT_GRID, RotorOnFilms, StaticEquilibrium, support_forces,
@@ -289,7 +289,7 @@ def _matrix(name: str, a, n: int | None = None) -> np.ndarray:
 
 def _count(name: str, value, low: int) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-        raise InputError(f"{name} must be an integer >= {low}, got {value!r}.")
+        raise InputError(f"{name} must be an integer >= {low}, got {shown(value)}.")
     return int(value)
 
 

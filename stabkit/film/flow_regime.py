@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError, non_negative, positive
+from ..errors import InputError, non_negative, positive, shown
 
 __all__ = ["TAYLOR_CRITICAL", "TURBULENT_REYNOLDS", "FlowRegimeWarning", "LaminarCheck",
            "TurbulenceFactors", "laminar_check", "reynolds_number", "taylor_number",
@@ -192,7 +192,7 @@ def laminar_check(speed: float, radius: float, clearance: float,
     """
     m = non_negative("turbulence_margin", turbulence_margin)
     if m >= 1:
-        raise InputError(f"turbulence_margin must lie in [0, 1), got {m!r}.")
+        raise InputError(f"turbulence_margin must lie in [0, 1), got {shown(m)}.")
     Re = reynolds_number(speed, radius, clearance, kinematic_viscosity)
     Ta = Re * np.sqrt(clearance / radius)
     re_v = TAYLOR_CRITICAL * np.sqrt(radius / clearance)
@@ -287,11 +287,11 @@ def turbulence_factors(Re, clearance_ratio: float | None = None) -> TurbulenceFa
         r = np.asarray(Re, dtype=float)
     except (TypeError, ValueError):
         raise InputError(f"Reynolds number Re must be a number or an array of numbers, "
-                         f"got {Re!r}.") from None
+                         f"got {shown(Re)}.") from None
     if r.size == 0 or not np.all(np.isfinite(r)) or np.any(r < 0):
         bad = r[~np.isfinite(r) | (r < 0)].ravel()
         raise InputError("Reynolds number Re must be finite and non-negative, got "
-                         f"{bad[0] if bad.size else 'an empty array'!r}.")
+                         f"{shown(bad[0]) if bad.size else 'an empty array'}.")
     gx, gy = _ng_pan(r)
     ratio = None
     if clearance_ratio is not None:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError, positive
+from ..errors import InputError, positive, shown
 from .coefficients import FilmCoefficients
 
 __all__ = ["GasBearingFirstOrder", "first_order_gas_bearing"]
@@ -84,13 +84,13 @@ def _gas_array(name: str, value, positive: bool) -> np.ndarray:
         a = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise InputError(f"{name} must be a number or an array of numbers, "
-                         f"got {value!r}.") from None
+                         f"got {shown(value)}.") from None
     if a.size == 0:
         raise InputError(f"{name} must not be empty.")
     bad = ~np.isfinite(a) | ((a <= 0) if positive else (a < 0))
     if np.any(bad):
         kind = "positive" if positive else "non-negative"
-        raise InputError(f"{name} must be finite and {kind}, got {a[bad].ravel()[0]!r}.")
+        raise InputError(f"{name} must be finite and {kind}, got {shown(a[bad].ravel()[0])}.")
     return a
 
 

@@ -44,7 +44,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import InputError, positive
+from ..errors import InputError, positive, shown
 from .coefficients import FilmCoefficients
 
 __all__ = ["dimensional_coefficients", "eccentricity_array", "load_frame_coefficients",
@@ -68,13 +68,13 @@ def eccentricity_array(eps) -> np.ndarray:
         e = np.asarray(eps, dtype=float)
     except (TypeError, ValueError):
         raise InputError(f"eccentricity ratio eps must be a number or an array of numbers, "
-                         f"got {eps!r}.") from None
+                         f"got {shown(eps)}.") from None
     if e.size == 0:
         raise InputError("eccentricity ratio eps must not be empty.")
     bad = ~np.isfinite(e) | (e < 0) | (e >= 1)
     if np.any(bad):
         raise InputError(f"eccentricity ratio eps must lie in [0, 1), got "
-                         f"{e[bad].ravel()[0]!r}.")
+                         f"{shown(e[bad].ravel()[0])}.")
     return e
 
 

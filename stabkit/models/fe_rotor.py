@@ -17,7 +17,7 @@ import control as ct
 import numpy as np
 import scipy.linalg
 
-from ..errors import InputError, finite
+from ..errors import InputError, finite, shown
 from ..fe import COORDINATES, FERotor, LinearBearing, plane_indices, state_matrix
 from .blocks import (MOTION, any_film_block, bush_block, bush_links, is_single, link,
                      support_block)
@@ -45,7 +45,7 @@ def _craig_bampton(rotor: FERotor, nodes: tuple[int, ...], count: int
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)) \
             or not 0 <= count <= i.size:
         raise InputError(f"modal must be a number of modes from 0 to {i.size}, got "
-                         f"{count!r}.")
+                         f"{shown(count)}.")
     T = np.zeros((Kp.shape[0], b.size + count))
     T[b, :b.size] = np.eye(b.size)
     T[i, :b.size] = -np.linalg.solve(Kp[np.ix_(i, i)], Kp[np.ix_(i, b)])
@@ -144,7 +144,7 @@ def per_node(name: str, value, nodes: tuple[int, ...]) -> list:
     if is_single(value):
         return [value] * len(nodes)
     raise InputError(f"{name} must be one value for every bearing (a number, a 2x2 matrix) "
-                     f"or a mapping from bearing node to value, got {value!r}.")
+                     f"or a mapping from bearing node to value, got {shown(value)}.")
 
 
 def fe_rotor_bearing_model(rotor: FERotor, speed: float, films: Mapping, bush_mass=None,

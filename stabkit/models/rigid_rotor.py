@@ -17,7 +17,7 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
-from ..errors import InputError, finite
+from ..errors import InputError, finite, shown
 from ..errors import positive as _positive
 from ..rotor import RigidRotor, station_matrix
 from .blocks import (MOTION, any_film_block, bush_block, bush_links, is_single, link,
@@ -88,7 +88,7 @@ def _per_bearing(name: str, value) -> tuple:
     if is_single(value):
         return (value, value)
     raise InputError(f"{name} must be one value for both bearings (a number or a 2x2 matrix) "
-                     f"or a pair of them, one per bearing, got {value!r}.")
+                     f"or a pair of them, one per bearing, got {shown(value)}.")
 
 
 def bearing_supports(bush_mass, support_stiffness, support_damping) -> list:
