@@ -7,7 +7,7 @@ the study of a design (``Study(load_design(path)).run(["check", "threshold"])``)
 
 from .bearing import CoefficientTable, FrequencyTable, JournalBearing
 from .design import BearingSpec, Design, load_design
-from .errors import ConvergenceError, InputError, JournalContact
+from .errors import ConvergenceError, InputError, JournalContact, SearchRangeError
 from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry, Groove, Lobe
 from .fluids import Gas, Oil
@@ -35,7 +35,8 @@ from .study import Study, StudyResult, run
 from .version import __version__
 
 __all__ = [
-    "__version__", "ConvergenceError", "InputError", "JournalContact", "FilmCoefficients",
+    "__version__", "ConvergenceError", "InputError", "JournalContact", "SearchRangeError",
+    "FilmCoefficients",
     "DimensionlessGroups", "RotorBearingSystem", "bush_block", "film_block",
     "flexible_support_model", "rigid_support_model", "rotor_block", "support_block",
     "ModalAnalysis", "Mode", "RigidRotorThreshold", "RigidSupportCriterion",

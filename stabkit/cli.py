@@ -41,6 +41,7 @@ from .files import replacing, save_figure
 from .progress import show_progress
 from .rules import DesignCheck
 from .study import FLEXIBLE_MODES, Study
+from .support_advice import MAP_RANGE, RULES_BOX, SupportAdvice, support_advice
 from .textout import clean_text, strict_json
 
 __all__ = ["EXIT_STATUSES", "main"]
@@ -84,7 +85,8 @@ def _bearing_json(study: Study) -> dict | None:
             "equilibrium": d["equilibrium"]}
 
 
-def _print_check(chk: DesignCheck, bearing: str | None = None) -> None:
+def _print_check(chk: DesignCheck, bearing: str | None = None,
+                 advice: SupportAdvice | None = None) -> None:
     print(f"design: {clean_text(chk.name)}")
     if bearing:
         print(bearing)
@@ -94,7 +96,17 @@ def _print_check(chk: DesignCheck, bearing: str | None = None) -> None:
         print(clean_text(line + (f"  ({r.note})" if r.note else "")))
     for n in chk.notes:
         print(f"  note: {clean_text(n)}")
+    if advice is not None:
+        print(f"  best support: {advice.summary}")
     print("result: " + ("pass" if chk.passed else "FAIL"))
+
+
+def _advice(study: Study) -> SupportAdvice | None:
+    """Which support is best, for a design with a support that is not stable at its
+    speed (the sentence of the report and of ``optimize --within-rules``)."""
+    if study.design.rigid_support or study.check().design_damping.stable:
+        return None
+    return study.support_advice()
 
 
 def _print_modes(title: str, modes) -> None:
@@ -231,6 +243,10 @@ def _optimize(study: Study, args) -> int:
         for cert in best.certificates:
             print(f"  certificate: {cert.kind}, level {cert.level:.4g}, "
                   f"{'verified' if cert.verified else 'NOT verified'}: {cert.scope}")
+        if not args.robust:
+            advice = support_advice(study.check(), best,
+                                    RULES_BOX if args.within_rules else MAP_RANGE)
+            print(f"  verdict: {advice.summary}")
         if not stabilised and args.within_rules:
             print("  note: no support within the rules' box stabilises the rotor; without "
                   "--within-rules the search covers the map's range (map.K_e, map.C_e).")
@@ -294,9 +310,12 @@ def _run(args: argparse.Namespace, study: Study) -> int:
             out = chk.to_dict()
             if study.equilibrium is not None:
                 out["bearing"] = _bearing_json(study)
+            advice = _advice(study)
+            if advice is not None:
+                out["support_advice"] = advice.to_dict()
             print(strict_json(out))
         else:
-            _print_check(chk, _bearing_line(study))
+            _print_check(chk, _bearing_line(study), _advice(study))
         return 0 if chk.passed else 1
     if args.command == "map":
         iso, chk = study.map(), study.check()
@@ -310,6 +329,9 @@ def _run(args: argparse.Namespace, study: Study) -> int:
                  f" of {chk.governing.model} ({chk.zeta_constant_coefficients:.4g} on the map)")
         print(f"wrote {args.output}: least-stable damping ratio {chk.zeta_design:.4g} at the "
               f"design point{there}, {z:.4g} at the map optimum K_e = {K:.3g}, C_e = {C:.3g}")
+        advice = _advice(study)
+        if advice is not None:
+            print(f"best support: {advice.summary}")
         return 0
     if args.command == "threshold":
         return _threshold(study, Path(args.output), args.json)

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["InputError", "ConvergenceError", "JournalContact", "finite", "matrix2", "non_negative",
+__all__ = ["InputError", "SearchRangeError", "ConvergenceError", "JournalContact", "finite", "matrix2", "non_negative",
            "positive", "shown"]
 
 
@@ -29,6 +29,18 @@ class InputError(ValueError):
     Traceback (most recent call last):
     ...
     stabkit.errors.InputError: oil viscosity must be a finite positive number [Pa s], got -1.0.
+    """
+
+
+class SearchRangeError(InputError):
+    """A search range that cannot hold the answer asked for, such as a threshold search
+    whose lowest speed is already unstable; the caller that knows the range's field names
+    it.
+
+    Examples
+    --------
+    >>> issubclass(SearchRangeError, InputError)
+    True
     """
 
 

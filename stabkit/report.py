@@ -42,6 +42,7 @@ from .errors import InputError
 from .files import replacing
 from .flexible import FlexibleStability
 from .study import FilmsOverSpeed, StudyResult
+from .support_advice import support_advice
 from .textout import clean_text, strict_json
 from .version import __version__
 
@@ -192,65 +193,6 @@ def _warnings(result: StudyResult) -> list[str]:
     return out
 
 
-def _recommendation(result: StudyResult) -> dict:
-    """The support of largest certified least-stable damping within the design rules' box
-    (K_e up to the stiffness limit, C_e in the damping range) at the design point, in
-    words, against the design's own K_e and C_e.
-
-    When no support in the box stabilises the rotor it says so: the least unstable support
-    there, with its growth rate [1/s] and its damping ratio, and what the map over its
-    wider range reaches outside the box."""
-    best, check = result.optimize, result.check
-    groups = check.groups
-    design = f"the design has K_e = {groups.K_e:.3g}, C_e = {groups.C_e:.3g}."
-    at = (f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m "
-          f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g})")
-    stabilised = not best.status.startswith("not stabilisable")
-    extra: dict = {}
-    if stabilised:
-        cert = float(np.min(best.certified)) if np.size(best.certified) else None
-        cert = cert if cert is not None and np.isfinite(cert) else None
-        short = f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m"
-        details = (f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g}), within the rules' box: "
-                   f"least-stable damping ratio {best.value:.3g}"
-                   + (f", certified >= {cert:.3g}" if cert is not None else "")
-                   + f"; {design}")
-        zeta = best.value
-    else:
-        cert, zeta = None, float(np.min(best.damping))
-        growth = -float(np.min(best.decay_rate))
-        extra["growth_rate_per_s"] = growth
-        short = "None within the rules' box"
-        details = (f"stabilises the rotor: the least unstable support there, {at}, has a "
-                   f"growth rate of {growth:.4g} 1/s (least-stable damping ratio "
-                   f"{zeta:.3g}); " + _outside_the_box(check) + " " + design[0].upper() + design[1:])
-    summary = f"{short} {details}"
-    return {"method": "convex support design (positive-realness SDP, cvxpy and Clarabel) "
-                      "within the rules' box", "status": best.status,
-            "K_e": best.K_e, "C_e": best.C_e, "k_e": best.k_e, "c_e": best.c_e,
-            "zeta": zeta, "certified": cert, **extra, "summary": summary, "short": short,
-            "details": details,
-            "result": best.to_dict()}
-
-
-def _outside_the_box(check) -> str:
-    """What the iso-damping map reaches over its whole range, for a design the rules' box
-    cannot stabilise."""
-    if check.map is None:
-        return "the map was not computed."
-    K, C, z = check.map.optimum
-    if z <= 0:
-        return (f"no support in the map's range stabilises it either (the best, K_e = "
-                f"{K:.3g}, C_e = {C:.3g}, has a damping ratio {z:.3g}): the film itself must "
-                f"change (bearing type, clearance, load or speed).")
-    edge = " (on the edge of the map: a wider range may reach more)" if any(
-        np.isclose(v, lim) for v, lim in ((K, check.map.K_e.min()), (K, check.map.K_e.max()),
-                                          (C, check.map.C_e.min()), (C, check.map.C_e.max()))
-    ) else ""
-    return (f"outside the box the map reaches a damping ratio of {z:.3g} at K_e = {K:.3g}, "
-            f"C_e = {C:.3g}{edge}: the rotor needs a support that the rules do not allow.")
-
-
 def _nonlinear_notes(result: StudyResult) -> list[str]:
     """A note for each speed of the nonlinear check whose nonlinear orbit is not settled."""
     unsettled = [f'{p.speed / (2 * np.pi):.4g} Hz ({p.periodicity["nonlinear"]:.1%})'
@@ -294,7 +236,7 @@ def build_report(result: StudyResult) -> Report:
     if check.map is not None:
         figures["map"] = _png(check.plot().figure)
     if result.optimize is not None:
-        data["recommendation"] = _recommendation(result)
+        data["recommendation"] = support_advice(check, result.optimize).to_dict()
     notes = []
     if result.nonlinear_check is not None:
         data["nonlinear_check"] = result.nonlinear_check.to_dict()

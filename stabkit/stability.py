@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import control as ct
 import numpy as np
 
-from .errors import InputError
+from .errors import InputError, SearchRangeError
 from .film.coefficients import FilmCoefficients
 from .progress import counter
 from .roots import damping_ratio
@@ -635,7 +635,7 @@ def threshold_speed(system_at, speeds, points: int = 8, xtol: float = 1e-7, *,
 
     Raises
     ------
-    InputError
+    SearchRangeError
         When the system is already unstable at the lowest speed of the range.
 
     Examples
@@ -671,7 +671,7 @@ def threshold_speed(system_at, speeds, points: int = 8, xtol: float = 1e-7, *,
         grid = list(np.geomspace(lo, hi, int(points)))
         values = [least(w) for w in grid]
         if values[0][0] > 0:
-            raise InputError(f"the system is already unstable at the lowest speed "
+            raise SearchRangeError(f"the system is already unstable at the lowest speed "
                              f"{lo * 30 / np.pi:,.6g} rpm (growth rate {values[0][0]:.4g} "
                              f"1/s); start the search lower.")
         step = float(grid[1] / grid[0] - 1)

@@ -46,7 +46,7 @@ import numpy as np
 
 from .bearing import DEFAULT_GRID, JournalBearing
 from .design import Design
-from .errors import ConvergenceError, InputError
+from .errors import ConvergenceError, InputError, SearchRangeError
 from .fe_films import TRANSIENT_GRID
 from .fe_modes import FEModes
 from .film.coefficients import FilmCoefficients
@@ -60,6 +60,7 @@ from .progress import progress
 from .rules import DesignCheck, GoverningDamping, check_design, rule_box
 from .speed import SpeedDependentSystem
 from .stability import ModalAnalysis, modal_analysis
+from .support_advice import MAP_RANGE, RULES_BOX, SupportAdvice, support_advice
 from .textout import strict_data
 from .threshold import ThresholdSummary, threshold_summary
 from .transient import TransientModel
@@ -482,12 +483,17 @@ class Study:
             of each gas film).
         """
         d = self.design
+        field = ("operating.speed_range" if d.speed_range else "operating.speed_range "
+                 "(by default 0.05 to 3 times operating.speed)")
         speed_range = speed_range or d.speed_range
-        if self.flexible:
-            return flexible_stability(self.flexible_system, d.speed, speed_range, points,
-                                      campbell_points)
-        return threshold_summary(self.speed_system, d.speed, speed_range, points,
-                                 campbell_points)
+        try:
+            if self.flexible:
+                return flexible_stability(self.flexible_system, d.speed, speed_range, points,
+                                          campbell_points)
+            return threshold_summary(self.speed_system, d.speed, speed_range, points,
+                                     campbell_points)
+        except SearchRangeError as err:
+            raise InputError(f"{field}: {err}") from None
 
     def films_over_speed(self, threshold: ThresholdSummary | FlexibleStability
                          ) -> FilmsOverSpeed:
@@ -553,6 +559,19 @@ class Study:
         k, c = systems[0].film.k_direct, systems[0].film.c_direct
         K, C = rule_box(d.rule_limits) if within_rules else (d.map_K_e, d.map_C_e)
         return design_support_si(systems, (K[0] * k, K[1] * k), (C[0] * c, C[1] * c))
+
+    def support_advice(self, within_rules: bool = True) -> SupportAdvice:
+        """Which support is best, in words (:func:`~stabkit.support_advice.support_advice`):
+        the support design at the design point within the rules' box (or the map's range),
+        against the design's own support and the map.
+
+        Raises
+        ------
+        InputError
+            For a rigid support.
+        """
+        return support_advice(self.check(), self.optimize(within_rules=within_rules),
+                              RULES_BOX if within_rules else MAP_RANGE)
 
     def damping_over_frequency(self, support: SupportDesign, speeds: Sequence[float]
                                ) -> list[float | None]:

@@ -1,6 +1,7 @@
 """A design that no support in the rules' box stabilises gets that answer, in words an
 engineer can act on, the same in the report and the optimiser (issue 14)."""
 
+import json
 import re
 from pathlib import Path
 
@@ -55,3 +56,33 @@ def test_the_optimiser_prints_a_growth_rate_not_a_decay_rate_as_a_damping_ratio(
     assert "no support within the rules' box stabilises the rotor" in out
     for number in re.findall(r"damping ratio (-?[\d.e+-]+)", out):
         assert -1 <= float(number) <= 1
+
+
+def test_check_optimize_map_and_report_give_one_verdict(result, capsys, tmp_path):
+    """Was: the report printed a decay rate as a damping ratio, optimize said "not
+    stabilisable", and check only that a support outside the box reaches 0.0815: three
+    commands, three stories. Now each prints the report's sentence."""
+    from stabkit.cli import main
+
+    sentence = build_report(result).data["recommendation"]["summary"]
+    assert main(["--quiet", "check", str(TURBO)]) == 1
+    check = capsys.readouterr().out
+    assert main(["--quiet", "optimize", str(TURBO), "--within-rules"]) == 1
+    optimize = capsys.readouterr().out
+    assert main(["--quiet", "map", str(TURBO), "-o", str(tmp_path / "map.png")]) == 0
+    map_ = capsys.readouterr().out
+    assert f"best support: {sentence}\n" in check
+    assert f"verdict: {sentence}\n" in optimize
+    assert f"best support: {sentence}\n" in map_
+    assert main(["--quiet", "check", str(TURBO), "--format", "json"]) == 1
+    data = json.loads(capsys.readouterr().out)
+    assert data["support_advice"]["summary"] == sentence
+    assert data["support_advice"]["stabilised"] is False
+
+
+def test_a_stable_design_gets_no_unasked_advice(capsys):
+    from stabkit.cli import main
+    from stabkit.examples import bundled_example
+
+    assert main(["--quiet", "check", str(bundled_example("spindle_film_given"))]) == 0
+    assert "best support:" not in capsys.readouterr().out
