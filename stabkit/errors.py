@@ -70,9 +70,24 @@ class ConvergenceError(RuntimeError):
     def __init__(self, message: str, residual: float, iterations: int,
                  last_iterate: Any = None) -> None:
         super().__init__(f"{message} (residual {residual:.3g} after {iterations} iterations)")
+        self.message = message
         self.residual = residual
         self.iterations = iterations
         self.last_iterate = last_iterate
+
+
+    def at(self, context: str) -> ConvergenceError:
+        """The same failure with where it happened in front of its message (e.g. the
+        speed, or the design-file field most likely responsible).
+
+        Examples
+        --------
+        >>> err = ConvergenceError("no equilibrium", residual=0.3, iterations=12)
+        >>> str(err.at("at 150 rpm"))
+        'at 150 rpm: no equilibrium (residual 0.3 after 12 iterations)'
+        """
+        return ConvergenceError(f"{context}: {self.message}", self.residual, self.iterations,
+                                self.last_iterate)
 
 
 class JournalContact(RuntimeError):

@@ -421,7 +421,10 @@ class RotorOnFilms:
     @cached_property
     def _equilibrium(self) -> StaticEquilibrium:
         with one_blas_thread():
-            return _static_equilibrium(self)
+            try:
+                return _static_equilibrium(self)
+            except ConvergenceError as err:
+                raise err.at(f"at {self.speed * 30 / np.pi:,.0f} rpm") from None
 
     def linear_bearings(self) -> list[LinearBearing]:
         """The films' eight coefficients at the static equilibrium, as LinearBearings."""

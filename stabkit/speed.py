@@ -22,7 +22,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .bearing import JournalBearing
-from .errors import InputError, positive
+from .errors import ConvergenceError, InputError, positive
 from .film.coefficients import FilmCoefficients
 from .film.impedance import RationalImpedance
 from .models import RotorBearingSystem
@@ -116,14 +116,18 @@ class SpeedDependentSystem:
         self.cache.solves += 1
         where = {"load": self.load} if self.load is not None else {
             "eccentricity": self.eccentricity}
-        if self.bearing.is_gas:
-            model = self.bearing.impedance_model(speed, **where)
-            nu = self.whirl_ratio * speed
-            Z = model(np.array([nu]))[0]
-            coefficients = FilmCoefficients(Z.real, Z.imag / nu, speed=speed, whirl_freq=nu)
-            hit = (coefficients, model)
-        else:
-            hit = (self.bearing.coefficients(speed, **where), None)
+        try:
+            if self.bearing.is_gas:
+                model = self.bearing.impedance_model(speed, **where)
+                nu = self.whirl_ratio * speed
+                Z = model(np.array([nu]))[0]
+                coefficients = FilmCoefficients(Z.real, Z.imag / nu, speed=speed,
+                                                whirl_freq=nu)
+                hit = (coefficients, model)
+            else:
+                hit = (self.bearing.coefficients(speed, **where), None)
+        except ConvergenceError as err:
+            raise err.at(f"at {speed * 30 / np.pi:,.0f} rpm") from None
         self.cache.films[speed] = hit
         return hit
 

@@ -494,6 +494,8 @@ class Study:
                                      campbell_points)
         except SearchRangeError as err:
             raise InputError(f"{field}: {err}") from None
+        except ConvergenceError as err:      # a film at a speed of the search
+            raise err.at(field if d.load is None else f"{field} or {d.load_field}") from None
 
     def films_over_speed(self, threshold: ThresholdSummary | FlexibleStability
                          ) -> FilmsOverSpeed:

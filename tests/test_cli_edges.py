@@ -235,3 +235,21 @@ def test_physics_caveats_are_one_note_line_and_no_python_warning(tmp_path, capsy
     assert "Warning" not in err
     notes = [line for line in err.splitlines() if line.startswith("stabkit: note: ")]
     assert len(notes) == 1 and "Taylor vortices" in notes[0]
+
+
+def test_a_film_that_fails_at_a_search_speed_names_the_field_and_the_speed(tmp_path, capsys):
+    """Was: "the solver could not answer: no equilibrium: ..." with neither the speed nor
+    the field to change: a load that the film carries at the design speed but not at the
+    lowest speed of the threshold search."""
+    text = bundled_example("oil_two_axial_groove").read_text().replace(
+        'load = "4.905 kN"', 'load = "60 kN"')
+    design = tmp_path / "heavy.toml"
+    design.write_text(text)
+    assert main(["--quiet", "check", str(design)]) == 0
+    capsys.readouterr()
+    assert main(["--quiet", "threshold", str(design), "-o", str(tmp_path)]) == 3
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert "operating.speed_range" in err and "operating.load" in err
+    assert "at 150 rpm" in err and "residual" in err
+    assert not (tmp_path / "campbell.png").exists()
