@@ -5,53 +5,55 @@ modal analysis and stability criteria, iso-damping maps, design rules, design fi
 the study of a design (``Study(load_design(path)).run(["check", "threshold"])``).
 """
 
-from .bearing import CoefficientTable, FrequencyTable, JournalBearing
-from .design import BearingSpec, Design, load_design
-from .errors import ConvergenceError, InputError, JournalContact, SearchRangeError
-from .film.coefficients import FilmCoefficients
-from .film.geometry import BearingGeometry, Groove, Lobe
-from .fluids import Gas, Oil
-from .models import (DimensionlessGroups, RotorBearingSystem, bush_block,
-                     fe_rotor_bearing_model, fe_rotor_model, film_block,
-                     flexible_support_model, rigid_support_model, rotor_block, support_block,
-                     two_bearing_model)
-from .maps import IsoDampingMap, iso_damping_map, iso_damping_map_si, rank_hardware
-from .rules import DesignCheck, RuleResult, check_design, evaluate_rules
-from .support import Elastomer, SqueezeFilmDamper, SupportHardware
-from .speed import SpeedDependentSystem
-from .campbell import CampbellDiagram, RootLocus, campbell_diagram, support_root_locus
-from .threshold import ThresholdSummary, threshold_summary
-from .fe import Disk, FERotor, LinearBearing, Material, Shaft, Unbalance
-from .spectrum import FullSpectrum, Orbit, full_spectrum, plot_comparison
-from .transient import TransientModel, TransientResult
-from .optimize import Certificate, SupportDesign, design_support, design_support_si
-from .rotor import RigidRotor
-from .rigid_modes import RigidRotorSystem, rigid_rotor_modes
-from .stability import (ModalAnalysis, Mode, RigidRotorThreshold, RigidSupportCriterion,
-                        ThresholdSpeed, modal_analysis, rigid_rotor_threshold,
-                        rigid_support_criterion, threshold_speed, whirl_consistent_mode)
+import importlib
 
-from .study import Study, StudyResult, run
 from .version import __version__
 
-__all__ = [
-    "__version__", "ConvergenceError", "InputError", "JournalContact", "SearchRangeError",
-    "FilmCoefficients",
-    "DimensionlessGroups", "RotorBearingSystem", "bush_block", "film_block",
-    "flexible_support_model", "rigid_support_model", "rotor_block", "support_block",
-    "ModalAnalysis", "Mode", "RigidRotorThreshold", "RigidSupportCriterion",
-    "modal_analysis", "rigid_rotor_threshold", "rigid_support_criterion",
-    "IsoDampingMap", "iso_damping_map", "iso_damping_map_si",
-    "DesignCheck", "RuleResult", "check_design", "evaluate_rules",
-    "BearingSpec", "Design", "load_design", "Study", "StudyResult", "run",
-    "BearingGeometry", "Groove", "Lobe", "Oil", "JournalBearing", "CoefficientTable",
-    "Gas", "FrequencyTable", "SqueezeFilmDamper", "ThresholdSpeed", "threshold_speed",
-    "whirl_consistent_mode", "Elastomer", "SupportHardware", "rank_hardware",
-    "SpeedDependentSystem", "CampbellDiagram", "RootLocus", "campbell_diagram",
-    "support_root_locus", "ThresholdSummary", "threshold_summary",
-    "RigidRotor", "RigidRotorSystem", "rigid_rotor_modes", "two_bearing_model",
-    "Certificate", "SupportDesign", "design_support", "design_support_si",
-    "Disk", "FERotor", "LinearBearing", "Material", "Shaft", "fe_rotor_bearing_model",
-    "fe_rotor_model", "FullSpectrum", "Orbit", "full_spectrum", "plot_comparison",
-    "TransientModel", "TransientResult", "Unbalance",
-]
+#: The public names, by the module that defines them; each module is imported when one of
+#: its names is first used, so that ``import stabkit`` stays fast.
+_EXPORTS: dict[str, tuple[str, ...]] = {
+    "bearing": ("CoefficientTable", "FrequencyTable", "JournalBearing"),
+    "design": ("BearingSpec", "Design", "load_design"),
+    "errors": ("ConvergenceError", "InputError", "JournalContact", "SearchRangeError"),
+    "film.coefficients": ("FilmCoefficients",),
+    "film.geometry": ("BearingGeometry", "Groove", "Lobe"),
+    "fluids": ("Gas", "Oil"),
+    "models": ("DimensionlessGroups", "RotorBearingSystem", "bush_block",
+               "fe_rotor_bearing_model", "fe_rotor_model", "film_block",
+               "flexible_support_model", "rigid_support_model", "rotor_block",
+               "support_block", "two_bearing_model"),
+    "maps": ("IsoDampingMap", "iso_damping_map", "iso_damping_map_si", "rank_hardware"),
+    "rules": ("DesignCheck", "RuleResult", "check_design", "evaluate_rules"),
+    "support": ("Elastomer", "SqueezeFilmDamper", "SupportHardware"),
+    "speed": ("SpeedDependentSystem",),
+    "campbell": ("CampbellDiagram", "RootLocus", "campbell_diagram", "support_root_locus"),
+    "threshold": ("ThresholdSummary", "threshold_summary"),
+    "fe": ("Disk", "FERotor", "LinearBearing", "Material", "Shaft", "Unbalance"),
+    "spectrum": ("FullSpectrum", "Orbit", "full_spectrum", "plot_comparison"),
+    "transient": ("TransientModel", "TransientResult"),
+    "optimize": ("Certificate", "SupportDesign", "design_support", "design_support_si"),
+    "rotor": ("RigidRotor",),
+    "rigid_modes": ("RigidRotorSystem", "rigid_rotor_modes"),
+    "stability": ("ModalAnalysis", "Mode", "RigidRotorThreshold", "RigidSupportCriterion",
+                  "ThresholdSpeed", "modal_analysis", "rigid_rotor_threshold",
+                  "rigid_support_criterion", "threshold_speed", "whirl_consistent_mode"),
+    "study": ("Study", "StudyResult", "run"),
+}
+
+_MODULE_OF = {name: module for module, names in _EXPORTS.items() for name in names}
+
+__all__ = ["__version__", *_MODULE_OF]
+
+
+def __getattr__(name: str):
+    """The public name ``name``, imported from its module on first use (PEP 562)."""
+    module = _MODULE_OF.get(name)
+    if module is None:
+        raise AttributeError(f"module 'stabkit' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

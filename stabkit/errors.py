@@ -6,10 +6,12 @@ and what a numerical method could not do (:class:`ConvergenceError`).
 
 from __future__ import annotations
 
+import math
 from numbers import Integral, Real
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
+if TYPE_CHECKING:           # numpy is imported where it is used: the CLI's light path
+    import numpy as np      # (--help, an invalid option) does not need it
 
 __all__ = ["InputError", "SearchRangeError", "ConvergenceError", "JournalContact", "finite", "matrix2", "non_negative",
            "positive", "shown"]
@@ -151,10 +153,8 @@ def shown(value: Any) -> str:
     >>> shown(np.array([1, 2.5])), shown((np.float64(0.1), 2)), shown("open")
     ('[1.0, 2.5]', '(0.1, 2)', "'open'")
     """
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, np.ndarray):
-        value = value.tolist()
+    if hasattr(value, "dtype") and callable(getattr(value, "tolist", None)):
+        value = value.tolist()          # a numpy scalar or array, as Python numbers
     if isinstance(value, bool):
         return repr(value)
     if isinstance(value, Integral):
@@ -234,8 +234,8 @@ def finite(name: str, value: Any, unit: str) -> float:
     try:
         v = float(value)
     except (TypeError, ValueError):
-        v = np.nan
-    if isinstance(value, bool) or not np.isfinite(v):
+        v = math.nan
+    if isinstance(value, bool) or not math.isfinite(v):
         raise InputError(f"{name} must be a finite number [{unit}], got {shown(value)}.")
     return v
 
@@ -252,6 +252,8 @@ def matrix2(name: str, value: Any, nonnegative_diagonal: bool = True) -> np.ndar
     nonnegative_diagonal : bool
         Refuse a negative diagonal term (a stiffness or damping that must not be negative).
     """
+    import numpy as np
+
     a = np.asarray(value, dtype=float)
     if a.ndim == 0:
         a = a * np.eye(2)

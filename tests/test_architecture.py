@@ -32,7 +32,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
                   "flexible", "transient", "spectrum", "nonlinear_check")),
     ("study", ("study",)),
     ("examples and validation", ("examples", "examples.*", "validation", "validation.*")),
-    ("outputs", ("report", "cli")),
+    ("outputs", ("report", "commands", "cli")),
 )
 
 

@@ -128,6 +128,38 @@ def test_ctrl_c_prints_interrupted_and_exits_130(monkeypatch, capsys):
     assert capsys.readouterr().err == "stabkit: interrupted\n"
 
 
+def test_ctrl_c_while_the_numerical_modules_load_prints_interrupted():
+    """Was: a KeyboardInterrupt traceback when Ctrl-C came during the two seconds that
+    ``import stabkit`` took; the command now parses its arguments and then imports the
+    numerical modules inside its own error handling."""
+    import signal
+    import time
+
+    code = ("import sys, time; sys.argv = ['stabkit', 'check', sys.argv[1]]; "
+            "print('started', flush=True); time.sleep(0.5); "
+            "from stabkit.cli import main; sys.exit(main())")
+    proc = subprocess.Popen([sys.executable, "-c", code, str(FILM_GIVEN)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stdout.readline() == "started\n"
+    time.sleep(0.6)                    # past the sleep: importing the numerical modules
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert "Traceback" not in err
+    if proc.returncode != 130:        # a machine fast enough to finish first
+        assert proc.returncode == 0 and "result: pass" in out
+        pytest.skip("the command had finished before the interrupt")
+    assert err == "stabkit: interrupted\n"
+
+
+def test_the_package_imports_no_numerical_module_until_asked():
+    code = ("import sys, stabkit, stabkit.cli; "
+            "print(sorted(m for m in ('numpy', 'scipy', 'control', 'matplotlib') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert out == "[]\n"
+
+
 def test_help_lists_the_exit_statuses(capsys):
     with pytest.raises(SystemExit) as stop:
         main(["--help"])
