@@ -38,7 +38,7 @@ from stabkit.design import load_design  # noqa: E402
 from stabkit.examples import bundled_example  # noqa: E402
 from stabkit.maps import iso_damping_map  # noqa: E402
 from stabkit.study import Study  # noqa: E402
-from stabkit.rules import check_design  # noqa: E402
+from stabkit.rules import CONSTANT_COEFFICIENTS  # noqa: E402
 from stabkit.stability import damping_ratio  # noqa: E402
 from stabkit.validation import results  # noqa: E402
 
@@ -155,15 +155,18 @@ def figure4() -> list[str]:
                  "(middle) and zeta_n (bottom); the others at (M_b, kappa, zeta_n) = "
                  "(0.1, 0.5, 0.05)", fontsize=11)
     save_figure(fig, FIGS / "fig4_iso_damping.png")
-    design = load_design(bundled_example("spindle"))
-    chk = check_design(Study(design).system(), design.rules, design.map_K_e,
-                       design.map_C_e, design.map_points)
-    ax = chk.map.plot()
+    chk = Study(load_design(bundled_example("spindle"))).check()
+    ax = chk.plot()
     save_figure(ax.figure, FIGS / "spindle_map.png")
     return ["![Iso-damping maps](figures/fig4_iso_damping.png)", "",
-            f"The bundled spindle (`stabkit map -o spindle_map.png`): least-stable damping "
-            f"{chk.zeta_design:.4f} at the design point, {chk.map.optimum[2]:.4f} at the "
-            f"optimum (K_e, C_e) = ({chk.map.optimum[0]:.3g}, {chk.map.optimum[1]:.3g}).", "",
+            f"The bundled spindle (`stabkit map -o spindle_map.png`): on the map, whose "
+            f"model is {CONSTANT_COEFFICIENTS} (the gas film's coefficients at "
+            f"half-synchronous whirl), least-stable damping ratio "
+            f"{chk.zeta_constant_coefficients:.4f} at the design point and "
+            f"{chk.map.optimum[2]:.4f} at the optimum (K_e, C_e) = "
+            f"({chk.map.optimum[0]:.3g}, {chk.map.optimum[1]:.3g}); the design's own number, "
+            f"that of {chk.design_damping.model}, is {chk.zeta_design:.4f} (the marker's "
+            f"label).", "",
             "![Spindle map](figures/spindle_map.png)"]
 
 

@@ -16,7 +16,7 @@ from pathlib import Path
 from .files import replacing, save_figure
 from .rules import DesignCheck
 from .study import FLEXIBLE_MODES, Study
-from .support_advice import MAP_RANGE, RULES_BOX, SupportAdvice, support_advice
+from .support_advice import SupportAdvice
 from .textout import clean_text, strict_json
 
 __all__ = ["run_command"]
@@ -121,9 +121,7 @@ def _optimize(study: Study, args) -> int:
             print(f"  certificate: {cert.kind}, level {cert.level:.4g}, "
                   f"{'verified' if cert.verified else 'NOT verified'}: {cert.scope}")
         if not args.robust:
-            advice = support_advice(study.check(), best,
-                                    RULES_BOX if args.within_rules else MAP_RANGE)
-            print(f"  verdict: {advice.summary}")
+            print(f"  verdict: {study.advice_on(best, args.within_rules).summary}")
         if not stabilised and args.within_rules:
             print("  note: no support within the rules' box stabilises the rotor; without "
                   "--within-rules the search covers the map's range (map.K_e, map.C_e).")

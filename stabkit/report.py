@@ -42,7 +42,6 @@ from .errors import InputError
 from .files import replacing
 from .flexible import FlexibleStability
 from .study import FilmsOverSpeed, StudyResult
-from .support_advice import support_advice
 from .textout import clean_text, strict_json
 from .version import __version__
 
@@ -236,7 +235,7 @@ def build_report(result: StudyResult) -> Report:
     if check.map is not None:
         figures["map"] = _png(check.plot().figure)
     if result.optimize is not None:
-        data["recommendation"] = support_advice(check, result.optimize).to_dict()
+        data["recommendation"] = result.support_advice.to_dict()
     notes = []
     if result.nonlinear_check is not None:
         data["nonlinear_check"] = result.nonlinear_check.to_dict()

@@ -572,8 +572,16 @@ class Study:
         InputError
             For a rigid support.
         """
-        return support_advice(self.check(), self.optimize(within_rules=within_rules),
-                              RULES_BOX if within_rules else MAP_RANGE)
+        return self.advice_on(self.optimize(within_rules=within_rules), within_rules)
+
+    def advice_on(self, best: SupportDesign, within_rules: bool = True) -> SupportAdvice:
+        """:meth:`support_advice` for a support design already made: with a gas film, the
+        damping of the best support with the film solved over frequency beside it."""
+        over_frequency = None
+        if self.governing_damping is not None and not self.flexible:
+            over_frequency = self.damping_over_frequency(best, [self.design.speed])[0]
+        return support_advice(self.check(), best, RULES_BOX if within_rules else MAP_RANGE,
+                              over_frequency)
 
     def damping_over_frequency(self, support: SupportDesign, speeds: Sequence[float]
                                ) -> list[float | None]:
@@ -687,6 +695,8 @@ class Study:
             films_over_speed=None if threshold is None else self.films_over_speed(threshold),
             impedance_fit_error=self.impedance_fit_error() if "threshold" in results
             else None, map=results.get("map"), optimize=results.get("optimize"),
+            support_advice=None if "optimize" not in results else self.advice_on(
+                results["optimize"], options.get("optimize", {}).get("within_rules", True)),
             nonlinear_check=results.get("nonlinear_check"),
             warnings=tuple(sorted({str(w.message) for w in caught})),
             elapsed=time.perf_counter() - t0)
@@ -734,6 +744,9 @@ class StudyResult:
     optimize : SupportDesign or None
     nonlinear_check : NonlinearCheck or None
         The results of the analyses run; None for one not run.
+    support_advice : SupportAdvice or None
+        Which support is best, in words (:meth:`Study.advice_on` the support design); None
+        without the support design.
     warnings : tuple of str
         The warnings the analyses gave, each once.
     elapsed : float
@@ -761,6 +774,7 @@ class StudyResult:
     map: IsoDampingMap | None = None
     optimize: SupportDesign | None = None
     nonlinear_check: NonlinearCheck | None = None
+    support_advice: SupportAdvice | None = None
     warnings: tuple[str, ...] = ()
     elapsed: float = 0.0
 
@@ -769,7 +783,8 @@ class StudyResult:
         a value that is not finite is None, and ``unknown`` lists where and why."""
         parts = {name: getattr(self, name) for name in ("modes", "check", "threshold",
                                                          "films_over_speed", "map",
-                                                         "optimize", "nonlinear_check")}
+                                                         "optimize", "nonlinear_check",
+                                                         "support_advice")}
         raw = {"design": self.design_dict,
                **{k: None if v is None else v.to_dict() for k, v in parts.items()},
                "impedance_fit_error": self.impedance_fit_error,

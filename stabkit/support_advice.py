@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .optimize import SupportDesign
-from .rules import DesignCheck
+from .rules import CONSTANT_COEFFICIENTS, DesignCheck
 
 __all__ = ["RULES_BOX", "MAP_RANGE", "SupportAdvice", "support_advice"]
 
@@ -95,9 +95,15 @@ class SupportAdvice:
                 "result": best.to_dict()}
 
 
-def support_advice(check: DesignCheck, best: SupportDesign,
-                   within: str = RULES_BOX) -> SupportAdvice:
+def support_advice(check: DesignCheck, best: SupportDesign, within: str = RULES_BOX,
+                   governing: float | None = None) -> SupportAdvice:
     """The best support of a support design, against the design's own, in words.
+
+    The support design works on the point mass on the film coefficients of the design
+    point (:data:`~stabkit.rules.CONSTANT_COEFFICIENTS`); where the design has a fuller
+    model (``check.governing``), the damping ratio found is labelled as that of the
+    constant coefficients, with the fuller model's value on the same support beside it
+    when ``governing`` gives it.
 
     Parameters
     ----------
@@ -108,12 +114,19 @@ def support_advice(check: DesignCheck, best: SupportDesign,
         The support design at the design point (:meth:`stabkit.study.Study.optimize`).
     within : str
         The bounds ``best`` searched: :data:`RULES_BOX` or :data:`MAP_RANGE`.
+    governing : float, optional
+        Least-stable damping ratio of the design's fullest model on the best support [-].
 
     Returns
     -------
     SupportAdvice
     """
     groups = check.groups
+    label = ""
+    if check.governing is not None:
+        label = f" on {CONSTANT_COEFFICIENTS}" + (
+            "" if governing is None else
+            f" ({governing:.3g} for {check.governing.model})")
     design = f"The design has K_e = {groups.K_e:.3g}, C_e = {groups.C_e:.3g}."
     at = (f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m "
           f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g})")
@@ -123,7 +136,7 @@ def support_advice(check: DesignCheck, best: SupportDesign,
         short = f"k_e = {best.k_e * 1e-6:.3g} N/µm, c_e = {best.c_e:.3g} N s/m"
         details = (f"(K_e = {best.K_e:.3g}, C_e = {best.C_e:.3g}), within {within}: "
                    f"least-stable damping ratio {best.value:.3g}"
-                   + (f", certified >= {cert:.3g}" if cert is not None else "")
+                   + (f", certified >= {cert:.3g}" if cert is not None else "") + label
                    + f"; {design[0].lower()}{design[1:]}")
         return SupportAdvice(best, within, True, float(best.value), None, cert, short,
                              details)
@@ -131,7 +144,8 @@ def support_advice(check: DesignCheck, best: SupportDesign,
     growth = -float(np.min(best.decay_rate))
     short = f"None within {within}"
     details = (f"stabilises the rotor: the least unstable support there, {at}, has a "
-               f"growth rate of {growth:.4g} 1/s (least-stable damping ratio {zeta:.3g}); "
+               f"growth rate of {growth:.4g} 1/s (least-stable damping ratio {zeta:.3g})"
+               f"{label}; "
                f"{_what_would_change(check, within)} {design}")
     return SupportAdvice(best, within, False, zeta, growth, None, short, details)
 
