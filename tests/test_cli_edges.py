@@ -285,3 +285,52 @@ def test_a_film_that_fails_at_a_search_speed_names_the_field_and_the_speed(tmp_p
     assert "operating.speed_range" in err and "operating.load" in err
     assert "at 150 rpm" in err and "residual" in err
     assert not (tmp_path / "campbell.png").exists()
+
+
+def test_arrays_nested_two_thousand_deep_are_invalid_toml(tmp_path, no_computation, capsys):
+    # a 2,000-deep nested array ended in a RecursionError traceback
+    design = tmp_path / "nested.toml"
+    design.write_text(FILM_GIVEN.read_text(encoding="utf-8").replace(
+        "[design]", "nest = " + "[" * 2000 + "]" * 2000 + "\n[design]", 1), encoding="utf-8")
+    assert main(["check", str(design)]) == 2
+    err = _one_line(capsys.readouterr().err)
+    assert "invalid TOML: arrays or tables nested too deeply" in err
+
+
+def test_physics_caveats_before_an_error_are_notes_and_no_python_warning(tmp_path, capsys):
+    """Issue 14: Python warnings (FlowRegimeWarning) printed before the one-line error: a
+    fast heavy oil rotor warns at its design speed, then the threshold search finds no
+    equilibrium at its lowest speed."""
+    text = bundled_example("oil_two_axial_groove").read_text(encoding="utf-8")
+    for old, new in [('speed = "3000 rpm"',
+                      'speed = "100000 rpm"\nspeed_range = ["1000 rpm", "200000 rpm"]'),
+                     ('load = "4.905 kN"', 'load = "600 kN"')]:
+        text = text.replace(old, new)
+    design = tmp_path / "fast_heavy.toml"
+    design.write_text(text, encoding="utf-8")
+    assert main(["--quiet", "threshold", str(design), "-o", str(tmp_path)]) == 3
+    *notes, error = capsys.readouterr().err.splitlines()
+    assert "Warning" not in "".join(notes) + error and "Traceback" not in error
+    assert notes and all(n.startswith("stabkit: note: ") for n in notes)
+    assert error.startswith("stabkit: the solver could not answer: operating.speed_range")
+
+
+@pytest.mark.xfail(strict=True, reason="still present: a failed write names the temporary "
+                   "folder and ends as an internal error")
+def test_a_failed_write_names_the_users_file_not_a_temporary_one(tmp_path, monkeypatch,
+                                                                  capsys):
+    """Issue 14: errors named internal temporary files. A full disk while the map is
+    written: "internal error ... No space left on device: '.../.map.k2x9/map.png'"."""
+    import errno
+
+    from matplotlib.figure import Figure
+
+    def disk_full(self, fname, *args, **kwargs):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(fname))
+
+    monkeypatch.setattr(Figure, "savefig", disk_full)
+    out = tmp_path / "map.png"
+    status = main(["--quiet", "map", str(FILM_GIVEN), "-o", str(out)])
+    err = _one_line(capsys.readouterr().err)
+    assert str(out) in err and "internal error" not in err and status in (2, 3)
+    assert list(tmp_path.iterdir()) == []

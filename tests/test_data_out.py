@@ -117,6 +117,22 @@ def test_dollar_in_the_design_name_does_not_crash_the_map(tmp_path, capsys):
     assert out.stat().st_size > 10_000
 
 
+
+def test_dollar_in_the_design_name_does_not_crash_threshold_or_optimize(tmp_path, capsys):
+    """The same mathtext ParseSyntaxException in the titles of threshold's Campbell
+    diagram and root locus and of optimize's map."""
+    design = _named(tmp_path, "spindle $x_{$")
+    assert main(["--quiet", "optimize", "-o", str(tmp_path / "opt.png"), str(design)]) == 0
+    assert (tmp_path / "opt.png").stat().st_size > 10_000
+    oil = tmp_path / "oil.toml"
+    text = bundled_example("oil_two_axial_groove").read_text()
+    old = next(line for line in text.splitlines() if line.startswith("name = "))
+    oil.write_text(text.replace(old, 'name = "rotor $x_{$"'))
+    assert main(["--quiet", "threshold", "-o", str(tmp_path), str(oil)]) == 0
+    assert "design: rotor $x_{$" in capsys.readouterr().out
+    for name in ("campbell.png", "root_locus.png"):
+        assert (tmp_path / name).stat().st_size > 10_000
+
 def _old_pair(folder: Path) -> dict:
     contents = {"report.html": "old html", "report.json": "old json", "notes.txt": "mine"}
     for name, text in contents.items():

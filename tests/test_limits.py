@@ -5,6 +5,7 @@ the gas film's grid advice stays inside the grid a design file may have."""
 import re
 import tracemalloc
 
+import numpy as np
 import pytest
 
 from stabkit import BearingGeometry, Gas, InputError, JournalBearing, Oil
@@ -113,6 +114,7 @@ def test_a_density_that_makes_the_oil_out_of_range_is_named():
     ('speed = "3000 rpm"', 'speed = "5e-324 rpm"', "operating.speed"),
     ('length = "50 mm"', 'length = "1e308 mm"', "bearing.length"),
     ('load = "4.905 kN"', 'load = "nan kN"', "operating.load"),
+    ('diameter = "100 mm"', 'diameter = "1e308 mm"', "bearing.diameter"),
 ])
 def test_values_no_machine_has_are_refused_by_their_field(old, new, field):
     """Issue 14: inf, denormal and huge values reached the solvers (LinAlgError,
@@ -120,3 +122,53 @@ def test_values_no_machine_has_are_refused_by_their_field(old, new, field):
     assert old in OIL_DESIGN
     with pytest.raises(InputError, match=rf"^{re.escape(field)}: "):
         parse_design(OIL_DESIGN.replace(old, new))
+
+
+FILM_GIVEN = bundled_example("spindle_film_given").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("old, new, field", [
+    ('k_direct = "0.472 N/um"', 'k_direct = "1e308 N/m"', "film.k_direct"),
+    ('c_direct = "3 N s/m"', 'c_direct = "1e308 N s/m"', "film.c_direct"),
+    ('damping = "17 N s/m"', 'damping = "1e308 N s/m"', "support.damping"),
+    ('mass = "0.74 g"', 'mass = "1e308 kg"', "bush.mass"),
+    ("[rules]", "[map]\nK_e = [1e-300, 1e300]\n\n[rules]", "map.K_e[0]"),
+    ("[rules]", "[map]\nC_e = [0.1, 1e300]\n\n[rules]", "map.C_e[1]"),
+])
+def test_values_of_a_given_film_and_support_no_machine_has_are_refused(old, new, field):
+    """Issue 14: 1e308 in a film or support value ended in a LinAlgError traceback, a
+    bush.mass of 1e308 kg in "M_b must be a finite positive number, got inf" (no field),
+    and [map] K_e = [1e-300, 1e300] in a crash of the map."""
+    assert old in FILM_GIVEN
+    with pytest.raises(InputError, match=rf"^{re.escape(field)}: "):
+        parse_design(FILM_GIVEN.replace(old, new, 1))
+
+
+def test_a_film_table_entry_no_machine_has_is_refused():
+    """1e308 N/m in film.K passed the schema and ended in a LinAlgError traceback."""
+    text = re.sub(r"^k_(direct|cross) = .*\n", "", FILM_GIVEN, flags=re.M).replace(
+        'c_direct = "3 N s/m"', 'K = [["1e308 N/m", "0.1 N/um"], ["-0.05 N/um", "0.3 N/um"]]\n'
+        'C = [["3 N s/m", "0.2 N s/m"], ["0.2 N s/m", "2 N s/m"]]')
+    with pytest.raises(InputError, match=r"^film\.K\[x\]\[x\]: "):
+        parse_design(text)
+
+
+@pytest.mark.xfail(strict=True, reason="still present: the message states the film force's "
+                   "magnitude, 630 N, above the 150 N it says the film cannot carry")
+def test_the_force_the_film_carried_is_below_the_load_it_cannot_carry():
+    """Issue 14's offset-halves bearing, preload 0.99, under a 1000 kg rotor (the bundled
+    lobed design's 150 N load): "the film cannot carry 150 N (it carried 630.2 N ...)"."""
+    from stabkit import ConvergenceError
+    from stabkit.study import Study
+
+    text = bundled_example("lobed_elliptical").read_text(encoding="utf-8")
+    for old, new in [('type = "elliptical"', 'type = "offset_halves"'),
+                     ("preload = 0.25", "preload = 0.99"), ('"3.547 kg"', '"1000 kg"')]:
+        assert old in text
+        text = text.replace(old, new)
+    design = parse_design(text)
+    try:
+        Study(design).bearing.equilibrium(design.load_vector, design.speed)
+    except ConvergenceError as exc:
+        carried = float(re.search(r"it carried ([\d.e+]+) N", str(exc)).group(1))
+        assert carried < float(np.hypot(*design.load_vector))

@@ -93,3 +93,29 @@ def test_a_numpy_integer_support_stiffness_is_accepted():
     sfd = SqueezeFilmDamper(3.8e-3, 4.3e-3, 100e-6, Oil.silicone(1))
     hw = SupportHardware({"light preload": np.int64(40000)}, sfd, {})
     assert hw.stiffness["light preload"] == 40000
+
+
+def test_the_film_damping_ratio_of_the_groups_is_shown_plainly():
+    """Issue 14: "zeta_n ... got np.float64(0.0)"."""
+    from stabkit.models import DimensionlessGroups
+
+    assert _message(DimensionlessGroups, 0.1, np.float64(0.0)).endswith("got 0.0.")
+
+
+@pytest.mark.xfail(strict=True, reason="still present: the message names the internal "
+                   "k_ii, not the design-file field film.K")
+def test_a_film_table_without_direct_stiffness_is_named_by_its_field():
+    """Issue 14: "film direct stiffness k_ii must be a finite positive number, got 0.0."
+    where the user wrote film.K."""
+    from stabkit.design import parse_design
+    from stabkit.examples import bundled_example
+    from stabkit.study import Study
+
+    text = bundled_example("spindle_film_given").read_text(encoding="utf-8")
+    for line in text.splitlines():
+        if line.startswith(("k_direct = ", "k_cross = ")):
+            text = text.replace(line + "\n", "")
+    text = text.replace('c_direct = "3 N s/m"',
+                        'K = [["0 N/um", "0.1 N/um"], ["-0.05 N/um", "0 N/um"]]\n'
+                        'C = [["3 N s/m", "0.2 N s/m"], ["0.2 N s/m", "2 N s/m"]]')
+    assert _message(lambda: Study(parse_design(text)).check()).startswith("film.K: ")

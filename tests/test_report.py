@@ -75,6 +75,16 @@ def test_json_against_the_designs_own_analysis(report):
     assert data["versions"]["control"] and data["references"]
 
 
+
+def test_which_support_is_best_labels_the_designs_pair(report):
+    """Issue 14: the report line "the design has 0.0844, 5.88" named no quantity."""
+    _, out = report
+    data = json.loads((out / "report.json").read_text())
+    g = data["check"]["groups"]
+    details = data["recommendation"]["details"]
+    assert details.endswith(f"the design has K_e = {g['K_e']:.3g}, C_e = {g['C_e']:.3g}.")
+    assert "Which support is best?" in (out / "report.html").read_text()
+
 @pytest.mark.skipif(CHROMIUM is None and not os.environ.get("STABKIT_REQUIRE_BROWSER"),
                     reason="needs chromium (installed by .ci/run, which requires it)")
 def test_page_in_headless_chromium_without_network(report):
