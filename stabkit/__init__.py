@@ -14,7 +14,8 @@ from .version import __version__
 _EXPORTS: dict[str, tuple[str, ...]] = {
     "bearing": ("CoefficientTable", "FrequencyTable", "JournalBearing"),
     "design": ("BearingSpec", "Design", "load_design"),
-    "errors": ("ConvergenceError", "InputError", "JournalContact", "SearchRangeError"),
+    "errors": ("CapacityExceeded", "ConvergenceError", "InputError", "JournalContact",
+               "SearchRangeError"),
     "film.coefficients": ("FilmCoefficients",),
     "film.geometry": ("BearingGeometry", "Groove", "Lobe"),
     "fluids": ("Gas", "Oil"),

@@ -140,8 +140,10 @@ def _failure(exc: Exception, command: str, design: str) -> tuple[int, str]:
     """The exit status and the message for an exception that ended ``command``."""
     if isinstance(exc, InputError):
         return 2, f"error: {exc}"
+    if isinstance(exc, OSError) and exc.filename:      # a file it could not read or write
+        return 2, f"error: {exc.strerror}: {exc.filename}"
     if isinstance(exc, (FileNotFoundError, IsADirectoryError, PermissionError)):
-        return 2, f"error: {exc.strerror}: {exc.filename}" if exc.filename else f"error: {exc}"
+        return 2, f"error: {exc}"
     if isinstance(exc, (ConvergenceError, JournalContact)):
         return 3, f"the solver could not answer: {exc}"
     if isinstance(exc, MemoryError):
@@ -223,15 +225,22 @@ def main(argv: list[str] | None = None) -> int:
 
 def _print_notes(caught: list) -> None:
     """stabkit's own warnings (physics caveats, such as a film leaving the laminar regime)
-    as one ``note:`` line each on stderr; numerical warnings of the libraries are not
-    shown (``--debug`` shows every warning as Python does)."""
-    seen = set()
+    as one ``note:`` line each on stderr, the first of each kind and a count of the others
+    (the same caveat at other speeds); numerical warnings of the libraries are not shown
+    (``--debug`` shows every warning as Python does)."""
+    kinds: dict[type, list[str]] = {}
     for w in caught:
         text = _one_line(str(w.message))
         if issubclass(w.category, UserWarning) and w.category.__module__.startswith(
-                "stabkit") and text not in seen:
-            seen.add(text)
-            print(f"stabkit: note: {text}", file=sys.stderr)
+                "stabkit") and text not in kinds.setdefault(w.category, []):
+            kinds[w.category].append(text)
+    for kind, texts in kinds.items():
+        if texts:
+            print(f"stabkit: note: {texts[0]}", file=sys.stderr)
+        if len(texts) > 1:
+            print(f"stabkit: note: {len(texts) - 1} more notes of this kind "
+                  f"({kind.__name__}) for other speeds or positions; --debug shows each.",
+                  file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -319,6 +319,14 @@ class Design:
 def _film(values: dict[str, Any], speed: float, whirl_ratio: float | None) -> FilmCoefficients:
     whirl_freq = None if whirl_ratio is None else whirl_ratio * speed
     if values.get("film.K") is not None:
+        for key, unit, scale in (("K", "N/um", 1e-6), ("C", "N s/m", 1.0)):
+            table = np.asarray(values[f"film.{key}"], dtype=float)
+            mean = 0.5 * (table[0, 0] + table[1, 1])
+            if not mean > 0:
+                raise InputError(f"film.{key}: the mean of the direct terms, ({key}[0][0] + "
+                                 f"{key}[1][1])/2 = {mean * scale:.4g} {unit}, must be > 0; "
+                                 f"it scales the rules' groups (the film's "
+                                 f"{'k_ii' if key == 'K' else 'c_ii'}).")
         return FilmCoefficients(values["film.K"], values["film.C"], speed=speed,
                                 whirl_freq=whirl_freq)
     return FilmCoefficients.isotropic(values["film.k_direct"], values["film.k_cross"],

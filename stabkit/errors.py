@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:           # numpy is imported where it is used: the CLI's light path
     import numpy as np      # (--help, an invalid option) does not need it
 
-__all__ = ["InputError", "SearchRangeError", "ConvergenceError", "JournalContact", "finite", "matrix2", "non_negative",
+__all__ = ["InputError", "SearchRangeError", "ConvergenceError", "CapacityExceeded", "JournalContact", "finite", "matrix2", "non_negative",
            "positive", "shown"]
 
 
@@ -90,6 +90,19 @@ class ConvergenceError(RuntimeError):
         """
         return ConvergenceError(f"{context}: {self.message}", self.residual, self.iterations,
                                 self.last_iterate)
+
+
+class CapacityExceeded(ConvergenceError):
+    """A static load larger than the film carries before its journal reaches the wall: no
+    equilibrium exists, so this is an answer about the design (the load is too large for
+    the bearing), not a failure of the method.
+
+    Examples
+    --------
+    >>> err = CapacityExceeded("the film cannot carry 5e+06 N", residual=0.9, iterations=8)
+    >>> isinstance(err, ConvergenceError)
+    True
+    """
 
 
 class JournalContact(RuntimeError):

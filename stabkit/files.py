@@ -116,6 +116,18 @@ def _remove(folders: Iterable[Path]) -> None:
         shutil.rmtree(folder, ignore_errors=True)
 
 
+def _as_final(err: OSError, work: dict[Path, Path], finals: list[Path]) -> OSError:
+    """``err`` with the final path in place of a temporary one in its file name."""
+    if err.filename is None:
+        return err
+    name = Path(err.filename)
+    for final in finals:
+        temporary = work[final.parent]
+        if name == temporary or temporary in name.parents:
+            return type(err)(err.errno, err.strerror, str(final))
+    return err
+
+
 @contextlib.contextmanager
 def replacing(*paths: str | os.PathLike) -> Iterator[list[str]]:
     """Temporary files for ``paths``, renamed onto them together when the block ends.
@@ -160,10 +172,13 @@ def replacing(*paths: str | os.PathLike) -> Iterator[list[str]]:
             backups = [work[path.parent] / "old" / path.name for path in finals]
             for tmp in temps:
                 open(tmp, "x").close()
-            yield [str(tmp) for tmp in temps]
-            with _signals_held():        # a signal held comes after the cleaning up
-                _commit(temps, finals, backups)
-                _remove(work.values())
+            try:
+                yield [str(tmp) for tmp in temps]
+                with _signals_held():    # a signal held comes after the cleaning up
+                    _commit(temps, finals, backups)
+                    _remove(work.values())
+            except OSError as err:       # named by the user's path, not a temporary one
+                raise _as_final(err, work, finals) from None
         finally:
             _remove(work.values())
 

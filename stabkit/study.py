@@ -46,7 +46,7 @@ import numpy as np
 
 from .bearing import DEFAULT_GRID, JournalBearing
 from .design import Design
-from .errors import ConvergenceError, InputError, SearchRangeError
+from .errors import CapacityExceeded, ConvergenceError, InputError, SearchRangeError
 from .fe_films import TRANSIENT_GRID
 from .fe_modes import FEModes
 from .film.coefficients import FilmCoefficients
@@ -232,9 +232,12 @@ class Study:
         Raises
         ------
         InputError
-            When the film cannot be solved at the speed, or the bearing finds no static
-            equilibrium under the load (named as ``operating.load``, or as ``shaft`` for
-            the mean bearing load of a flexible rotor).
+            When the film cannot be solved at the speed, or the load is more than the
+            film carries (named as ``operating.load``, or as ``shaft`` for the mean bearing
+            load of a flexible rotor).
+        ConvergenceError
+            When the equilibrium or film solver stops without an answer, with the field
+            most likely responsible in front of its message.
         """
         d = self.design
         if self.bearing is None:
@@ -260,12 +263,15 @@ class Study:
             # without a second Newton solve for the equilibrium
             position = (0.0, 0.0) if eq is None else eq.eccentricity
             film = bearing.coefficients(speed, whirl_freq, eccentricity=position)
-        except ConvergenceError as err:
-            if eq is not None or load is None:
-                raise InputError(f"bearing: the {'gas' if gas else 'oil'} film cannot be "
-                                 f"solved {where} ({err}).") from None
+        except CapacityExceeded as err:          # the load is more than the film carries
             raise InputError(f"{d.load_field}: the bearing finds no static equilibrium "
                              f"{where}: {err}.") from None
+        except ConvergenceError as err:          # the solver did not find an answer
+            if eq is not None or load is None:
+                raise err.at(f"bearing: the {'gas' if gas else 'oil'} film solved {where}"
+                             ) from None
+            raise err.at(f"{d.load_field}: the bearing's static equilibrium {where}"
+                         ) from None
         except InputError as err:
             raise InputError(f"bearing: the film cannot be solved ({err})") from None
         except RuntimeError as err:

@@ -3,6 +3,7 @@ before the work, closed pipes, Ctrl-C, an ASCII terminal, and design files as pe
 them (a byte-order mark, an empty argument, a newline in a path)."""
 
 import io
+import re
 import os
 import subprocess
 import sys
@@ -315,8 +316,6 @@ def test_physics_caveats_before_an_error_are_notes_and_no_python_warning(tmp_pat
     assert error.startswith("stabkit: the solver could not answer: operating.speed_range")
 
 
-@pytest.mark.xfail(strict=True, reason="still present: a failed write names the temporary "
-                   "folder and ends as an internal error")
 def test_a_failed_write_names_the_users_file_not_a_temporary_one(tmp_path, monkeypatch,
                                                                   capsys):
     """Issue 14: errors named internal temporary files. A full disk while the map is
@@ -334,3 +333,20 @@ def test_a_failed_write_names_the_users_file_not_a_temporary_one(tmp_path, monke
     err = _one_line(capsys.readouterr().err)
     assert str(out) in err and "internal error" not in err and status in (2, 3)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_one_caveat_at_many_speeds_is_one_note_and_a_count(tmp_path, capsys):
+    """Was: 29 note lines, one per speed of the threshold search, some identical, for an
+    oil film past the laminar limit over most of the range."""
+    text = bundled_example("oil_two_axial_groove").read_text().replace(
+        'speed = "3000 rpm"', 'speed = "100000 rpm"').replace('load = "4.905 kN"',
+                                                               'load = "600 kN"')
+    design = tmp_path / "fast.toml"
+    design.write_text(text)
+    assert main(["--quiet", "threshold", str(design), "-o", str(tmp_path)]) == 0
+    notes = [line for line in capsys.readouterr().err.splitlines()
+             if line.startswith("stabkit: note: ")]
+    assert len(notes) == 2 and "laminar film theory does not apply" in notes[0]
+    count = int(re.search(r"note: (\d+) more notes of this kind \(FlowRegimeWarning\)",
+                          notes[1]).group(1))
+    assert count > 10

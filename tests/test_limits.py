@@ -153,12 +153,14 @@ def test_a_film_table_entry_no_machine_has_is_refused():
         parse_design(text)
 
 
-@pytest.mark.xfail(strict=True, reason="still present: the message states the film force's "
-                   "magnitude, 630 N, above the 150 N it says the film cannot carry")
-def test_the_force_the_film_carried_is_below_the_load_it_cannot_carry():
+def test_a_stalled_equilibrium_is_not_called_a_load_the_film_cannot_carry():
     """Issue 14's offset-halves bearing, preload 0.99, under a 1000 kg rotor (the bundled
-    lobed design's 150 N load): "the film cannot carry 150 N (it carried 630.2 N ...)"."""
-    from stabkit import ConvergenceError
+    lobed design's 150 N load). Was: "the film cannot carry 150 N (it carried 630.2 N ...)",
+    the film force's magnitude above the load it said the film could not carry. The
+    iteration stalls next to the wall with a film force larger than the load but pointing
+    sideways: a solver that could not answer (exit 3), its parts against and across the
+    load stated; only a film force below the load is "cannot carry" (exit 2)."""
+    from stabkit import CapacityExceeded, ConvergenceError
     from stabkit.study import Study
 
     text = bundled_example("lobed_elliptical").read_text(encoding="utf-8")
@@ -167,8 +169,29 @@ def test_the_force_the_film_carried_is_below_the_load_it_cannot_carry():
         assert old in text
         text = text.replace(old, new)
     design = parse_design(text)
-    try:
+    with pytest.raises(ConvergenceError) as info:
         Study(design).bearing.equilibrium(design.load_vector, design.speed)
-    except ConvergenceError as exc:
-        carried = float(re.search(r"it carried ([\d.e+]+) N", str(exc)).group(1))
-        assert carried < float(np.hypot(*design.load_vector))
+    assert not isinstance(info.value, CapacityExceeded)
+    message = str(info.value)
+    load = float(np.hypot(*design.load_vector))
+    parts = re.search(r"film force of ([\d.e+]+) N, (-?[\d.e+]+) N against the load and "
+                      r"([\d.e+]+) N across it", message)
+    total, against, across = (float(v) for v in parts.groups())
+    assert total >= load and "cannot carry" not in message
+    assert np.hypot(against, across) == pytest.approx(total, rel=1e-3)
+
+
+def test_a_load_above_the_capacity_is_invalid_input(tmp_path, capsys):
+    """The film carries at most 8.6e5 N near the wall: 6000 kN is more than it can carry,
+    an answer about the design (exit 2, naming operating.load), the force carried below
+    the load."""
+    from stabkit.cli import main
+
+    path = tmp_path / "over.toml"
+    path.write_text(bundled_example("oil_two_axial_groove").read_text().replace(
+        'load = "4.905 kN"', 'load = "6000 kN"'))
+    assert main(["--quiet", "check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("stabkit: error: operating.load: ")
+    carried = float(re.search(r"it carried ([\d.e+]+) N", err).group(1))
+    assert carried < 6e6

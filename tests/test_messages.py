@@ -102,8 +102,6 @@ def test_the_film_damping_ratio_of_the_groups_is_shown_plainly():
     assert _message(DimensionlessGroups, 0.1, np.float64(0.0)).endswith("got 0.0.")
 
 
-@pytest.mark.xfail(strict=True, reason="still present: the message names the internal "
-                   "k_ii, not the design-file field film.K")
 def test_a_film_table_without_direct_stiffness_is_named_by_its_field():
     """Issue 14: "film direct stiffness k_ii must be a finite positive number, got 0.0."
     where the user wrote film.K."""

@@ -259,11 +259,19 @@ class Window:
 
 def stable_window(sp: Spindle, k: float) -> Window:
     """Ends of the stable window in the support damping: roots (Brent) of the largest growth
-    rate over 40 log-spaced speeds of the range, started from the roots of the growth rate
-    at 600 000 rpm; each end checked by a threshold search on another speed grid (24)."""
+    rate over the speed range (the best of 40 log-spaced speeds, refined by a bounded
+    golden-section search between its neighbours), started from the roots of the growth
+    rate at 600 000 rpm; each end checked by a threshold search on another speed grid (24)."""
+    from scipy.optimize import minimize_scalar
+
     def F(c):
         s = sp.system(k, c)
-        return max(sp.growth(s, w) for w in WINDOW_SPEEDS)
+        g = [sp.growth(s, w) for w in WINDOW_SPEEDS]
+        i = int(np.argmax(g))
+        lo, hi = np.log(WINDOW_SPEEDS[max(i - 1, 0)]), np.log(WINDOW_SPEEDS[min(i + 1, len(g) - 1)])
+        peak = minimize_scalar(lambda x: -sp.growth(s, float(np.exp(x))), bounds=(lo, hi),
+                               method="bounded", options={"xatol": 1e-4})
+        return max(g[i], -float(peak.fun))
 
     def g(c):
         return sp.growth(sp.system(k, c), HI_RPM * RPM)

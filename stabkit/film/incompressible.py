@@ -46,7 +46,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg as sla
 
-from ..errors import ConvergenceError, InputError
+from ..errors import CapacityExceeded, ConvergenceError, InputError
 from ..threads import one_blas_thread
 from .flow_regime import turbulence_factors
 from .geometry import BearingGeometry
@@ -938,10 +938,13 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
 
     Raises
     ------
+    CapacityExceeded
+        When the film force stays below the load as the journal nears the wall (no step
+        decreases the residual, or the journal reaches 0.99 of the wall): the film cannot
+        carry the load; the message gives the force carried and the eccentricity reached.
     ConvergenceError
-        When no step decreases a residual above the round-off of the film force
-        (16 machine epsilons of |K c|), or the journal reaches 0.99 of the wall; the message
-        gives the force carried and the eccentricity reached.
+        When the iteration stops so while the film force is as large as the load but
+        points elsewhere; the message gives its parts against and across the load.
     """
     W, e = np.asarray(load, dtype=float), np.asarray(start, dtype=float)
     Wn = float(np.hypot(*W))
@@ -973,17 +976,32 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
             if lam < 1e-4 and res <= floor:
                 return e, sol, it - 1, res
             if lam < 1e-4:
-                raise ConvergenceError(
-                    f"no equilibrium: the film cannot carry {Wn:.4g} N (it carried "
-                    f"{np.hypot(*sol.force):.4g} N when the journal reached eps = {eps:.4f}, "
-                    f"the wall at {wall:.4f})", res, it, e)
+                raise _no_equilibrium(sol.force, W, eps, wall, res, it, e)
         e, (sol, K), res = trial, new, new_res
-        if np.hypot(*e) > 0.99 * contact_radius(geometry, e) and res > tol:
-            raise ConvergenceError(
-                f"no equilibrium: the film cannot carry {Wn:.4g} N below eps = 0.99 of the "
-                f"wall (it carried {np.hypot(*sol.force):.4g} N when the journal reached "
-                f"eps = {np.hypot(*e):.4f})", res, it, e)
+        wall = contact_radius(geometry, e)
+        if np.hypot(*e) > 0.99 * wall and res > tol:
+            raise _no_equilibrium(sol.force, W, float(np.hypot(*e)), wall, res, it, e)
     raise ConvergenceError("static equilibrium did not converge", res, max_iterations, e)
+
+
+def _no_equilibrium(force: np.ndarray, load: np.ndarray, eps: float, wall: float,
+                    residual: float, iterations: int, position: np.ndarray
+                    ) -> ConvergenceError:
+    """Why the equilibrium iteration stopped: a film force smaller than the load near the
+    wall (:class:`CapacityExceeded`: the film cannot carry it), or one as large but pointing
+    elsewhere (a ConvergenceError: an equilibrium may exist that the iteration did not
+    reach), with its parts against and across the load."""
+    Wn, Fn = float(np.hypot(*load)), float(np.hypot(*force))
+    where = f"when the journal reached eps = {eps:.4f}, the wall at {wall:.4f}"
+    if Fn < Wn:
+        return CapacityExceeded(f"no equilibrium: the film cannot carry {Wn:.4g} N (it "
+                                f"carried {Fn:.4g} N {where})", residual, iterations, position)
+    against = float(-(force @ load) / Wn)
+    across = float(abs(force[0] * load[1] - force[1] * load[0]) / Wn)
+    return ConvergenceError(
+        f"no equilibrium found under {Wn:.4g} N: the iteration stalled {where}, with a film "
+        f"force of {Fn:.4g} N, {against:.4g} N against the load and {across:.4g} N across it",
+        residual, iterations, position)
 
 
 def _transfer(solution: FilmSolution, mesh: Mesh) -> np.ndarray:
