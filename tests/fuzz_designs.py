@@ -7,9 +7,9 @@ Each case takes a bundled design, applies one seeded mutation (a deleted key, a 
 the wrong type, zero, negative, NaN, inf, huge or tiny numbers, wrong or unknown units, odd
 unicode, a misspelled or duplicated key, broken TOML, binary or empty content) and runs one
 command on it through :func:`stabkit.cli.main`, in a child process forked from this one
-(which has stabkit imported, so a fork costs milliseconds; with copy-on-write a case takes
-about 20 ms instead of 8 ms in-process): the child captures stdout and stderr, sends them
-back through a pipe and exits. A case passes when
+(which has stabkit's command and numerical modules imported, so a fork costs
+milliseconds; with copy-on-write a case takes about 20 ms instead of 8 ms in-process): the
+child captures stdout and stderr, sends them back through a pipe and exits. A case passes when
 
 * the exit status is one of the documented ones (0, 1, 2, 3, 4);
 * nothing on stderr is a traceback;
@@ -49,11 +49,12 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-from stabkit import cli
+from stabkit import cli, commands, report  # noqa: F401  (loaded before the children fork)
 
 EXAMPLES = ("spindle_film_given", "oil_two_axial_groove", "rule_violation", "spindle")
 COMMANDS = (["check"], ["check", "--format", "json"], ["check", "--format", "junit"],
-            ["modes"], ["modes", "--json"])
+            ["modes"], ["modes", "--json"], ["map", "-o", "{folder}/case{case}.png"],
+            ["optimize", "--json"])
 EXIT_CODES = {0, 1, 2, 3, 4}
 SECONDS = 60.0
 MEMORY = 1 << 30
@@ -188,7 +189,7 @@ def make_case(case: int, folder: Path, seed: int = 0) -> tuple[str, str, list[st
     mutated, what = mutate(text, rng)
     path = folder / f"case{case}.toml"
     path.write_bytes(mutated.encode("utf-8", "surrogatepass"))
-    command = [*rng.choice(COMMANDS)]
+    command = [a.format(folder=folder, case=case) for a in rng.choice(COMMANDS)]
     return example, what, command, ["--quiet", command[0], str(path), *command[1:]]
 
 
