@@ -41,9 +41,10 @@ EXIT_STATUSES = """\
 exit status:
   0    pass: every rule passes, stable at the design speed, a support found
   1    fail: a rule fails, unstable at the design speed, no support found
-  2    invalid input: the design file, an option or an output path (one line naming it)
-  3    a solver could not answer: no equilibrium, no convergence or out of memory
-       (one line; the residual and the iterations of a method that did not converge)
+  2    invalid input: the design file (a load above what the film can carry included),
+       an option, or an output path that cannot be written (one line naming it)
+  3    a solver could not answer: an equilibrium not found, no convergence or out of
+       memory (one line: the residual, the speed and the field most likely responsible)
   4    an internal error: one line naming the command and the design; please report it
        (--debug shows the traceback)
   130  interrupted (Ctrl-C)
