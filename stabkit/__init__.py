@@ -5,8 +5,7 @@ modal analysis and stability criteria, iso-damping maps, design rules, design fi
 the study of a design (``Study(load_design(path)).run(["check", "threshold"])``).
 """
 
-import importlib
-
+from .lazy import lazy_names
 from .version import __version__
 
 #: The public names, by the module that defines them; each module is imported when one of
@@ -46,15 +45,4 @@ _MODULE_OF = {name: module for module, names in _EXPORTS.items() for name in nam
 __all__ = ["__version__", *_MODULE_OF]
 
 
-def __getattr__(name: str):
-    """The public name ``name``, imported from its module on first use (PEP 562)."""
-    module = _MODULE_OF.get(name)
-    if module is None:
-        raise AttributeError(f"module 'stabkit' has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{module}", __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_names(__name__, _MODULE_OF, globals())

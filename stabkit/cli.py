@@ -194,15 +194,16 @@ def main(argv: list[str] | None = None) -> int:
         _check_output(args.command, getattr(args, "output", None))
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always" if not args.debug else "default")
-            from .commands import run_command
             from .design import load_design
             from .examples import bundled_example
-            from .progress import show_progress
+
+            design = load_design(bundled_example() if args.design is None else args.design)
+            name = design.name
+            from .commands import run_command      # the numerical modules, once the design
+            from .progress import show_progress    # is known to be valid
             from .study import Study
 
             show_progress(not args.quiet)
-            design = load_design(bundled_example() if args.design is None else args.design)
-            name = design.name
             status = run_command(args, Study(design))
         _print_notes(caught)
         sys.stdout.flush()              # a closed pipe raises here, not at the exit

@@ -20,8 +20,8 @@ PACKAGE = ROOT / "stabkit"
 #: The layers from the top (imported by all below) down, each with the modules in it
 #: (dotted names under ``stabkit``; ``name.*`` stands for a package and its modules).
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("shared helpers", ("errors", "units", "progress", "files", "threads", "roots", "limits",
-                        "version", "textout")),
+    ("shared helpers", ("lazy", "errors", "units", "progress", "files", "threads", "roots",
+                        "limits", "version", "textout")),
     ("hardware", ("fluids", "film.geometry", "film.mesh", "film.coefficients", "film.impedance",
                   "rotor", "fe")),
     ("design", ("schema", "design")),
