@@ -21,78 +21,124 @@ __all__ = ["damping_ratio", "polynomial_roots"]
 
 _UNITY3 = np.exp(2j * np.pi * np.arange(3) / 3)
 
+#: Rows per block of the closed form: the temporaries of a block stay in the CPU cache.
+_BLOCK = 4096
 
-def _cubic_root_largest(A: np.ndarray, B: np.ndarray, C: np.ndarray,
-                        p: np.ndarray) -> np.ndarray:
-    """Root m of m^3 + A m^2 + B m + C that maximises |2 m - p| (Cardano)."""
-    P = B - A * A / 3
-    Q = 2 * A ** 3 / 27 - A * B / 3 + C
-    disc = np.sqrt(Q * Q / 4 + P ** 3 / 27)
-    u3 = np.where(np.abs(-Q / 2 + disc) >= np.abs(-Q / 2 - disc), -Q / 2 + disc, -Q / 2 - disc)
-    u = u3 ** (1 / 3)
-    u = u[:, None] * _UNITY3[None, :]
+
+def _cubic_root_largest(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:
+    """Root of largest magnitude of U^3 + A U^2 + B U + C (Cardano)."""
+    shift = A / 3
+    P = B - A * shift
+    Q = (2 * shift * shift - B) * shift + C
+    disc = np.sqrt(0.25 * Q * Q + P * P * P / 27)
+    plus, minus = disc - 0.5 * Q, -disc - 0.5 * Q
+    u = np.where(np.abs(plus) >= np.abs(minus), plus, minus) ** (1 / 3)
+    zero = u == 0
     with np.errstate(invalid="ignore", divide="ignore"):
-        t = np.where(u != 0, u - P[:, None] / (3 * np.where(u != 0, u, 1)), 0)
-    m = t - A[:, None] / 3
-    pick = np.argmax(np.abs(2 * m - p[:, None]), axis=1)
-    return m[np.arange(m.shape[0]), pick]
+        v = np.where(zero, 0, P / (3 * np.where(zero, 1, u)))
+    best = u - v - shift
+    size = np.abs(best)
+    for w in _UNITY3[1:]:
+        root = u * w - v * w.conjugate() - shift
+        r_size = np.abs(root)
+        larger = r_size > size
+        best = np.where(larger, root, best)
+        size = np.where(larger, r_size, size)
+    return best
+
+
+def _stable_pair(s: np.ndarray, d: np.ndarray, product: np.ndarray) -> tuple:
+    """(s + d) / 2 and (s - d) / 2 as the larger one and product / larger."""
+    sign = np.where((s.real * d.real + s.imag * d.imag) >= 0, 1.0, -1.0)
+    big = 0.5 * (s + sign * d)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        small = np.where(big != 0, product / np.where(big != 0, big, 1), 0)
+    return big, small
 
 
 def _quartic_ferrari(c: np.ndarray) -> np.ndarray:
-    """Roots of monic quartics x^4 + c1 x^3 + c2 x^2 + c3 x + c4; c has shape (N, 5)."""
-    a, b, cc, d = c[:, 1], c[:, 2], c[:, 3], c[:, 4]
-    p = b - 3 * a * a / 8
-    q = cc - a * b / 2 + a ** 3 / 8
-    r = d - a * cc / 4 + a * a * b / 16 - 3 * a ** 4 / 256
-    m = _cubic_root_largest(-p / 2, -r, (4 * p * r - q * q) / 8, p)
-    s = np.sqrt(2 * m - p)
-    small = np.abs(s) <= 1e-300
-    s_safe = np.where(small, 1.0, s)
-    h = q / (2 * s_safe)
-    d1 = np.sqrt(s * s - 4 * (m + h))
-    d2 = np.sqrt(s * s - 4 * (m - h))
-    y = np.stack([(s + d1) / 2, (s - d1) / 2, (-s + d2) / 2, (-s - d2) / 2], axis=1)
-    # biquadratic fallback (q = 0 and 2 m = p): y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
-    if np.any(small):
+    """Roots of monic quartics x^4 + c1 x^3 + c2 x^2 + c3 x + c4; c has shape (5, N).
+
+    Returns shape (4, N). The depressed quartic y^4 + p y^2 + q y + r (x = y - c1/4)
+    factors as (y^2 + s y + t)(y^2 - s y + v) with U = s^2 the largest root of Descartes'
+    resolvent U^3 + 2 p U^2 + (p^2 - 4 r) U - q^2.
+    """
+    a, b, cc, d = c[1], c[2], c[3], c[4]
+    a2 = a * a
+    p = b - 0.375 * a2
+    q = cc - 0.5 * a * (b - 0.25 * a2)
+    r = d - 0.25 * a * (cc - 0.25 * a * (b - 0.1875 * a2))
+    U = _cubic_root_largest(2 * p, p * p - 4 * r, -q * q)
+    s = np.sqrt(U)
+    degenerate = np.abs(s) <= 1e-300
+    half_q_s = 0.5 * q / np.where(degenerate, 1.0, s)
+    mean = 0.5 * (p + U)
+    t, v = mean - half_q_s, mean + half_q_s
+    y1, y2 = _stable_pair(-s, np.sqrt(U - 4 * t), t)
+    y3, y4 = _stable_pair(s, np.sqrt(U - 4 * v), v)
+    y = np.stack([y1, y2, y3, y4])
+    # biquadratic (q = 0 and U = 0): y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
+    if np.any(degenerate):
         z = np.sqrt(p * p - 4 * r)
-        y1, y2 = np.sqrt((-p + z) / 2), np.sqrt((-p - z) / 2)
-        yb = np.stack([y1, -y1, y2, -y2], axis=1)
-        y = np.where(small[:, None], yb, y)
-    return y - a[:, None] / 4
+        z1, z2 = np.sqrt(0.5 * (z - p)), np.sqrt(-0.5 * (z + p))
+        y = np.where(degenerate, np.stack([z1, -z1, z2, -z2]), y)
+    return y - 0.25 * a
 
 
 def _value_and_slope(c: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """p(x) and p'(x) for every root; c (N, n+1), x (N, n)."""
-    p = np.broadcast_to(c[:, :1], x.shape).astype(complex)
-    dp = np.zeros_like(p)
-    for k in range(1, c.shape[1]):
+    """p(x) and p'(x) of monic polynomials; c (n+1, N), x (n, N)."""
+    p = x + c[1]
+    dp = np.ones_like(x)
+    for k in range(2, c.shape[0]):
         dp = dp * x + p
-        p = p * x + c[:, k:k + 1]
+        p = p * x + c[k]
     return p, dp
 
 
 def _value(c: np.ndarray, x: np.ndarray) -> np.ndarray:
-    p = np.broadcast_to(c[:, :1], x.shape).astype(complex)
-    for k in range(1, c.shape[1]):
-        p = p * x + c[:, k:k + 1]
+    """p(x) of monic polynomials; c (n+1, N), x (n, N)."""
+    p = x + c[1]
+    for k in range(2, c.shape[0]):
+        p = p * x + c[k]
     return p
 
 
 def _bound(c: np.ndarray, x: np.ndarray) -> np.ndarray:
     """sum |c_k| |x|^k, the scale of the backward error."""
     ax, ac = np.abs(x), np.abs(c)
-    b = np.broadcast_to(ac[:, :1], x.shape).copy()
-    for k in range(1, c.shape[1]):
-        b = b * ax + ac[:, k:k + 1]
+    b = ax + ac[1]
+    for k in range(2, c.shape[0]):
+        b = b * ax + ac[k]
     return b
 
 
 def _companion_roots(c: np.ndarray) -> np.ndarray:
+    """Roots of monic polynomials c (N, n+1) as eigenvalues of their companion matrices."""
     n = c.shape[1] - 1
     comp = np.zeros((c.shape[0], n, n), dtype=complex)
-    comp[:, 0, :] = -c[:, 1:] / c[:, :1]
+    comp[:, 0, :] = -c[:, 1:]
     comp[:, np.arange(1, n), np.arange(n - 1)] = 1.0
     return np.linalg.eigvals(comp)
+
+
+def _quartic_roots(c: np.ndarray, rtol: float, newton_steps: int) -> np.ndarray:
+    """Roots (4, N) of monic quartics c (5, N): closed form, Newton, companion fallback."""
+    x = _quartic_ferrari(c)
+    p = None
+    for _ in range(newton_steps):
+        p, dp = _value_and_slope(c, x)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x_new = x - p / dp
+            p_new = _value(c, x_new)
+            better = np.abs(p_new) < np.abs(p)      # False where p' = 0 made x_new NaN
+        x = np.where(better, x_new, x)
+        p = np.where(better, p_new, p)
+    if p is None:
+        p = _value(c, x)
+    bad = ~np.all(np.isfinite(x) & (np.abs(p) <= rtol * _bound(c, x)), axis=0)
+    if np.any(bad):
+        x[:, bad] = _companion_roots(c[:, bad].T).T
+    return x
 
 
 def polynomial_roots(coeffs: np.ndarray, rtol: float = 1e-10,
@@ -117,23 +163,12 @@ def polynomial_roots(coeffs: np.ndarray, rtol: float = 1e-10,
     c = c / c[:, :1]
     if c.shape[1] != 5:
         return _companion_roots(c)
-    x = _quartic_ferrari(c)
-    p = None
-    for _ in range(newton_steps):
-        p, dp = _value_and_slope(c, x)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            step = np.where(dp != 0, p / np.where(dp != 0, dp, 1), 0)
-        x_new = x - step
-        p_new = _value(c, x_new)
-        better = np.abs(p_new) < np.abs(p)
-        x = np.where(better, x_new, x)
-        p = np.where(better, p_new, p)
-    if p is None:
-        p = _value(c, x)
-    bad = ~np.all(np.isfinite(x) & (np.abs(p) <= rtol * _bound(c, x)), axis=1)
-    if np.any(bad):
-        x[bad] = _companion_roots(c[bad])
-    return x
+    ct = np.ascontiguousarray(c.T)
+    x = np.empty((4, c.shape[0]), dtype=complex)
+    for start in range(0, c.shape[0], _BLOCK):
+        block = slice(start, start + _BLOCK)
+        x[:, block] = _quartic_roots(ct[:, block], rtol, newton_steps)
+    return x.T
 
 
 def damping_ratio(eigenvalues: np.ndarray) -> np.ndarray:
