@@ -20,6 +20,7 @@ import numpy as np
 
 from .errors import InputError
 from .models import AffineSupportModel, DimensionlessGroups, RotorBearingSystem
+from .roots import damping_ratio
 
 __all__ = ["IsoDampingMap", "iso_damping_map",
            "iso_damping_map_si", "rank_hardware", "RULE_BOX"]
@@ -222,7 +223,11 @@ def _points(points) -> tuple[int, int]:
 
 def _refine(model: AffineSupportModel, k_scale: float, c_scale: float,
             start: tuple[float, float], bounds: tuple[np.ndarray, np.ndarray]):
-    """Local maximum of the least-stable damping from a grid point (Nelder-Mead in log)."""
+    """Local maximum of the least-stable damping from a grid point (Nelder-Mead in log).
+
+    Each step is one support, whose state matrix's eigenvalues (LAPACK, about 20 us) cost
+    less than the fixed cost of the batched quartic (about 0.1 ms).
+    """
     from scipy.optimize import minimize
 
     lo = np.log10([bounds[0][0], bounds[1][0]])
@@ -230,7 +235,8 @@ def _refine(model: AffineSupportModel, k_scale: float, c_scale: float,
 
     def f(u: np.ndarray) -> float:
         u = np.clip(u, lo, hi)
-        return -float(model.least_stable_damping(10 ** u[0] * k_scale, 10 ** u[1] * c_scale))
+        A = model.state_matrix(10 ** u[0] * k_scale, 10 ** u[1] * c_scale)
+        return -float(damping_ratio(np.linalg.eigvals(A)).min())
 
     res = minimize(f, np.log10(start), method="Nelder-Mead",
                    options=dict(xatol=1e-6, fatol=1e-10, maxiter=400))

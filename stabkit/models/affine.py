@@ -98,6 +98,21 @@ class AffineSupportModel:
         """True when the whirl-coordinate reduction applies."""
         return self.whirl_poly is not None
 
+    def state_matrix(self, k_e: float, c_e: float) -> np.ndarray:
+        """State matrix A0 + k_e A1 + c_e A2 of one support.
+
+        Parameters
+        ----------
+        k_e, c_e : float
+            Support stiffness [N/m] and damping [N s/m].
+
+        Returns
+        -------
+        ndarray, shape (8, 8)
+            State matrix [1/s, 1/s^2] in the order of :attr:`state_labels`.
+        """
+        return self.A0 + k_e * self.A1 + c_e * self.A2
+
     def eigenvalues(self, k_e, c_e) -> np.ndarray:
         """Eigenvalues for arrays of supports.
 
