@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["damping_ratio", "polynomial_roots"]
+__all__ = ["damping_ratio", "monic_roots", "polynomial_roots"]
 
 _UNITY3 = np.exp(2j * np.pi * np.arange(3) / 3)
 
@@ -57,13 +57,13 @@ def _stable_pair(s: np.ndarray, d: np.ndarray, product: np.ndarray) -> tuple:
 
 
 def _quartic_ferrari(c: np.ndarray) -> np.ndarray:
-    """Roots of monic quartics x^4 + c1 x^3 + c2 x^2 + c3 x + c4; c has shape (5, N).
+    """Roots of monic quartics x^4 + c1 x^3 + c2 x^2 + c3 x + c4; c has shape (4, N).
 
     Returns shape (4, N). The depressed quartic y^4 + p y^2 + q y + r (x = y - c1/4)
     factors as (y^2 + s y + t)(y^2 - s y + v) with U = s^2 the largest root of Descartes'
     resolvent U^3 + 2 p U^2 + (p^2 - 4 r) U - q^2.
     """
-    a, b, cc, d = c[1], c[2], c[3], c[4]
+    a, b, cc, d = c
     a2 = a * a
     p = b - 0.375 * a2
     q = cc - 0.5 * a * (b - 0.25 * a2)
@@ -86,43 +86,44 @@ def _quartic_ferrari(c: np.ndarray) -> np.ndarray:
 
 
 def _value_and_slope(c: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """p(x) and p'(x) of monic polynomials; c (n+1, N), x (n, N)."""
-    p = x + c[1]
+    """p(x) and p'(x) of monic polynomials, coefficients c (n, N) below the leading 1."""
+    p = x + c[0]
     dp = np.ones_like(x)
-    for k in range(2, c.shape[0]):
+    for k in range(1, c.shape[0]):
         dp = dp * x + p
         p = p * x + c[k]
     return p, dp
 
 
 def _value(c: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """p(x) of monic polynomials; c (n+1, N), x (n, N)."""
-    p = x + c[1]
-    for k in range(2, c.shape[0]):
+    """p(x) of monic polynomials, coefficients c (n, N) below the leading 1."""
+    p = x + c[0]
+    for k in range(1, c.shape[0]):
         p = p * x + c[k]
     return p
 
 
 def _bound(c: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """sum |c_k| |x|^k, the scale of the backward error."""
+    """sum |c_k| |x|^k (c_0 = 1), the scale of the backward error."""
     ax, ac = np.abs(x), np.abs(c)
-    b = ax + ac[1]
-    for k in range(2, c.shape[0]):
+    b = ax + ac[0]
+    for k in range(1, c.shape[0]):
         b = b * ax + ac[k]
     return b
 
 
 def _companion_roots(c: np.ndarray) -> np.ndarray:
-    """Roots of monic polynomials c (N, n+1) as eigenvalues of their companion matrices."""
-    n = c.shape[1] - 1
+    """Roots (N, n) of monic polynomials, coefficients c (N, n) below the leading 1, as
+    eigenvalues of their companion matrices."""
+    n = c.shape[1]
     comp = np.zeros((c.shape[0], n, n), dtype=complex)
-    comp[:, 0, :] = -c[:, 1:]
+    comp[:, 0, :] = -c
     comp[:, np.arange(1, n), np.arange(n - 1)] = 1.0
     return np.linalg.eigvals(comp)
 
 
 def _quartic_roots(c: np.ndarray, rtol: float, newton_steps: int) -> np.ndarray:
-    """Roots (4, N) of monic quartics c (5, N): closed form, Newton, companion fallback."""
+    """Roots (4, N) of monic quartics c (4, N): closed form, Newton, companion fallback."""
     x = _quartic_ferrari(c)
     p = None
     for _ in range(newton_steps):
@@ -141,6 +142,34 @@ def _quartic_roots(c: np.ndarray, rtol: float, newton_steps: int) -> np.ndarray:
     return x
 
 
+def monic_roots(coeffs: np.ndarray, rtol: float = 1e-10,
+                newton_steps: int = 1) -> np.ndarray:
+    """Roots of a batch of monic polynomials x^n + c_1 x^(n-1) + ... + c_n, by rows.
+
+    Parameters
+    ----------
+    coeffs : array_like, shape (n, N)
+        Rows c_1 ... c_n (real or complex) of N monic polynomials.
+    rtol : float
+        Largest accepted backward error |p(r)| / sum |c_k| |r|^k of a root (quartics).
+    newton_steps : int
+        Newton polishing steps after the closed form (quartics only).
+
+    Returns
+    -------
+    ndarray, shape (n, N), complex
+        The roots of each polynomial (a column), in no particular order.
+    """
+    c = np.asarray(coeffs, dtype=complex)
+    if c.shape[0] != 4:
+        return _companion_roots(c.T).T
+    x = np.empty(c.shape, dtype=complex)
+    for start in range(0, c.shape[1], _BLOCK):
+        block = slice(start, start + _BLOCK)
+        x[:, block] = _quartic_roots(c[:, block], rtol, newton_steps)
+    return x
+
+
 def polynomial_roots(coeffs: np.ndarray, rtol: float = 1e-10,
                      newton_steps: int = 1) -> np.ndarray:
     """Roots of a batch of polynomials with real or complex coefficients.
@@ -150,7 +179,7 @@ def polynomial_roots(coeffs: np.ndarray, rtol: float = 1e-10,
     coeffs : array_like, shape (N, n + 1)
         Coefficients, highest power first (as ``numpy.roots``); the leading one non-zero.
     rtol : float
-        Largest accepted backward error |p(r)| / sum |c_k| |r|^k of a root.
+        Largest accepted backward error |p(r)| / sum |c_k| |r|^k of a root (quartics).
     newton_steps : int
         Newton polishing steps after the closed form (quartics only).
 
@@ -160,15 +189,8 @@ def polynomial_roots(coeffs: np.ndarray, rtol: float = 1e-10,
         The roots, in no particular order.
     """
     c = np.atleast_2d(np.asarray(coeffs, dtype=complex))
-    c = c / c[:, :1]
-    if c.shape[1] != 5:
-        return _companion_roots(c)
-    ct = np.ascontiguousarray(c.T)
-    x = np.empty((4, c.shape[0]), dtype=complex)
-    for start in range(0, c.shape[0], _BLOCK):
-        block = slice(start, start + _BLOCK)
-        x[:, block] = _quartic_roots(ct[:, block], rtol, newton_steps)
-    return x.T
+    monic = (c[:, 1:] / c[:, :1]).T
+    return monic_roots(np.ascontiguousarray(monic), rtol, newton_steps).T
 
 
 def damping_ratio(eigenvalues: np.ndarray) -> np.ndarray:

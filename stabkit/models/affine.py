@@ -13,7 +13,7 @@ polynomial is affine as well,
 
     p(s) = p0(s) + k_e p1(s) + c_e p2(s),
 
-so many supports are one batched quartic solve (:func:`stabkit.roots.polynomial_roots`).
+so many supports are one batched quartic solve (:func:`stabkit.roots.monic_roots`).
 Anisotropic systems fall back to batched eigenvalues of the 8x8 matrices. Maps, root loci
 and the support optimiser evaluate supports through this structure.
 
@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
-from ..roots import damping_ratio, polynomial_roots
+from ..roots import damping_ratio, monic_roots
 from .point_mass import RotorBearingSystem
 
 __all__ = ["AffineSupportModel", "whirl_polynomials"]
@@ -131,9 +131,7 @@ class AffineSupportModel:
         shape = k.shape
         k, c = k.ravel(), c.ravel()
         if self.isotropic:
-            coeffs = (self.whirl_poly[0][None, :] + k[:, None] * self.whirl_poly[1][None, :]
-                      + c[:, None] * self.whirl_poly[2][None, :])
-            r = polynomial_roots(coeffs)
+            r = self._whirl_roots(k, c).T
             w = np.concatenate([r, r.conj()], axis=1)
         else:
             A = (self.A0[None] + k[:, None, None] * self.A1[None]
@@ -145,19 +143,27 @@ class AffineSupportModel:
         """Least-stable damping ratio min(-Re s/|s|) for arrays of supports [-]."""
         k, c = np.broadcast_arrays(np.asarray(k_e, float), np.asarray(c_e, float))
         if self.isotropic:
-            shape = k.shape
-            coeffs = (self.whirl_poly[0][None, :] + k.ravel()[:, None] * self.whirl_poly[1]
-                      + c.ravel()[:, None] * self.whirl_poly[2])
-            r = polynomial_roots(coeffs)
-            return damping_ratio(r).min(axis=1).reshape(shape)
+            r = self._whirl_roots(k.ravel(), c.ravel())
+            return damping_ratio(r).min(axis=0).reshape(k.shape)
         return damping_ratio(self.eigenvalues(k, c)).min(axis=-1)
+
+    def _whirl_roots(self, k: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Roots (n, N) of the whirl polynomial for supports k [N/m], c [N s/m] of shape (N,).
+
+        p0 is monic and p1, p2 have a lower degree, so every support's polynomial is monic:
+        the rows below the leading 1 go to the root kernel as they are.
+        """
+        p0, p1, p2 = (w[1:, None] for w in self.whirl_poly)
+        return monic_roots(p0 + k * p1 + c * p2)
 
 
 def whirl_polynomials(labels: list[str], mats: tuple[np.ndarray, ...]) -> np.ndarray | None:
     """Whirl-coordinate characteristic polynomials of (A0, A1, A2), or None if anisotropic.
 
     A block [[a, b], [-b, a]] acting on (x, y) is multiplication by a - i b acting on
-    z = x + i y, so A_c = A[x, x] - i A[x, y] over the x- and y-type states.
+    z = x + i y, so A_c = A[x, x] - i A[x, y] over the x- and y-type states. p0 is the
+    characteristic polynomial det(s I - A_c) of A0 (monic); p1 and p2 are differences of
+    two monic ones (leading coefficient exactly 0).
     """
     index = {n: i for i, n in enumerate(labels)}
     xs = [i for n, i in index.items() if n.endswith("x") and n[:-1] + "y" in index]
