@@ -25,14 +25,38 @@ _UNITY3 = np.exp(2j * np.pi * np.arange(3) / 3)
 _BLOCK = 4096
 
 
+def _sqrt(z: np.ndarray) -> np.ndarray:
+    """Principal square root of complex z (as numpy's, signed zeros included) from real
+    operations, about twice as fast as ``numpy.sqrt`` on complex arrays."""
+    x, y = z.real, z.imag
+    t = np.sqrt(0.5 * (np.abs(z) + np.abs(x)))
+    u = 0.5 * np.abs(y) / np.where(t > 0, t, 1.0)
+    right = x >= 0
+    out = np.empty_like(z)
+    out.real = np.where(right, t, u)
+    out.imag = np.copysign(np.where(right, u, t), y)
+    return out
+
+
+def _cbrt(z: np.ndarray) -> np.ndarray:
+    """Principal cube root of complex z, |z|^(1/3) exp(i arg(z) / 3), about four times as
+    fast as ``z ** (1 / 3)``."""
+    angle = np.arctan2(z.imag, z.real) / 3
+    size = np.cbrt(np.abs(z))
+    out = np.empty_like(z)
+    out.real = size * np.cos(angle)
+    out.imag = size * np.sin(angle)
+    return out
+
+
 def _cubic_root_largest(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:
     """Root of largest magnitude of U^3 + A U^2 + B U + C (Cardano)."""
     shift = A / 3
     P = B - A * shift
     Q = (2 * shift * shift - B) * shift + C
-    disc = np.sqrt(0.25 * Q * Q + P * P * P / 27)
+    disc = _sqrt(0.25 * Q * Q + P * P * P / 27)
     plus, minus = disc - 0.5 * Q, -disc - 0.5 * Q
-    u = np.where(np.abs(plus) >= np.abs(minus), plus, minus) ** (1 / 3)
+    u = _cbrt(np.where(np.abs(plus) >= np.abs(minus), plus, minus))
     zero = u == 0
     with np.errstate(invalid="ignore", divide="ignore"):
         v = np.where(zero, 0, P / (3 * np.where(zero, 1, u)))
@@ -69,13 +93,13 @@ def _quartic_ferrari(c: np.ndarray) -> np.ndarray:
     q = cc - 0.5 * a * (b - 0.25 * a2)
     r = d - 0.25 * a * (cc - 0.25 * a * (b - 0.1875 * a2))
     U = _cubic_root_largest(2 * p, p * p - 4 * r, -q * q)
-    s = np.sqrt(U)
+    s = _sqrt(U)
     degenerate = np.abs(s) <= 1e-300
     half_q_s = 0.5 * q / np.where(degenerate, 1.0, s)
     mean = 0.5 * (p + U)
     t, v = mean - half_q_s, mean + half_q_s
-    y1, y2 = _stable_pair(-s, np.sqrt(U - 4 * t), t)
-    y3, y4 = _stable_pair(s, np.sqrt(U - 4 * v), v)
+    y1, y2 = _stable_pair(-s, _sqrt(U - 4 * t), t)
+    y3, y4 = _stable_pair(s, _sqrt(U - 4 * v), v)
     y = np.stack([y1, y2, y3, y4])
     # biquadratic (q = 0 and U = 0): y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
     if np.any(degenerate):
