@@ -4,8 +4,9 @@ Run:  python benchmarks/bench_map.py
 
 Prints the median time of a 300 x 300 map for (M_b, kappa, zeta_n) = (0.1, 0.5, 0.05),
 the median time per point of a loop that builds the interconnected python-control model and
-calls ``poles()`` at each point (timed on a subsample), and their ratio. Targets: the map at
-most 0.5 s on a 2-core machine and at least 100 times faster than the loop.
+calls ``poles()`` at each point (timed on a subsample; the calibration figure of the
+machine, about 2.65 ms per point on an idle one), and their ratio. Targets: the map at most
+0.05 s on an idle 2-core machine (issue 15) and at least 100 times faster than the loop.
 """
 
 from __future__ import annotations
@@ -50,8 +51,10 @@ def main() -> None:
     t_point = statistics.median(time_loop_per_point())
     t_loop = t_point * N * N
     print(f"iso-damping map {N} x {N}, (M_b, kappa, zeta_n) = (0.1, 0.5, 0.05)")
-    print(f"  map (median of 7):                 {t_map:8.3f} s   (target <= 0.5 s)")
+    print(f"  map (median of 7):                 {t_map:8.3f} s   (target <= 0.05 s)")
     print(f"  python-control loop, per point:    {t_point * 1e3:8.3f} ms (median of 300)")
+    print(f"  calibration: python-control loop {t_point * 1e3:.2f} ms per point "
+          "(idle machine: about 2.65)")
     print(f"  python-control loop, extrapolated: {t_loop:8.1f} s")
     print(f"  speed-up:                          {t_loop / t_map:8.0f} x  (target >= 100 x)")
 

@@ -3,7 +3,7 @@
 The least-stable damping ratio over a grid of supports comes from the affine structure of
 the model (:class:`stabkit.models.AffineSupportModel`): one batched quartic solve for an
 isotropic system, batched eigenvalues otherwise; the optimum is refined by Nelder-Mead on
-the same structure.
+the eigenvalues of the state matrix A0 + k_e A1 + c_e A2 of one support at a time.
 
 References
 ----------
