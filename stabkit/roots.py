@@ -72,12 +72,14 @@ def _cubic_root_largest(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarr
 
 
 def _stable_pair(s: np.ndarray, d: np.ndarray, product: np.ndarray) -> tuple:
-    """(s + d) / 2 and (s - d) / 2 as the larger one and product / larger."""
+    """(s + d) / 2 and (s - d) / 2 as the larger one and product / larger.
+
+    The larger one is zero only where s is (the biquadratic case, solved apart).
+    """
     sign = np.where((s.real * d.real + s.imag * d.imag) >= 0, 1.0, -1.0)
     big = 0.5 * (s + sign * d)
     with np.errstate(invalid="ignore", divide="ignore"):
-        small = np.where(big != 0, product / np.where(big != 0, big, 1), 0)
-    return big, small
+        return big, product / big
 
 
 def _quartic_ferrari(c: np.ndarray) -> np.ndarray:
