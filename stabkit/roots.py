@@ -2,8 +2,9 @@
 
 A map needs the roots of one quartic per grid point (the whirl-coordinate characteristic
 polynomial of the rotor-film-bush-support model). LAPACK's eigenvalue routine costs about
-15 us per 4x4 complex matrix; Ferrari's closed form evaluated with numpy on whole arrays
-costs well under 1 us per point. Closed forms lose accuracy near multiple roots, so every
+15 us per 4x4 complex matrix; Ferrari's closed form evaluated with numpy on arrays, in
+blocks of a few thousand polynomials whose temporaries stay in the CPU cache, costs about
+0.5 us per point. Closed forms lose accuracy near multiple roots, so every
 root is polished by Newton's method and checked by its backward error; the few points that
 fail the check are recomputed from the companion matrix with ``numpy.linalg.eigvals``.
 
