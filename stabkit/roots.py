@@ -18,12 +18,13 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["damping_ratio", "monic_roots", "polynomial_roots"]
+__all__ = ["BLOCK_SIZE", "damping_ratio", "monic_roots", "polynomial_roots"]
 
 _UNITY3 = np.exp(2j * np.pi * np.arange(3) / 3)
 
-#: Rows per block of the closed form: the temporaries of a block stay in the CPU cache.
-_BLOCK = 4096
+#: Polynomials per block of the closed form: the temporaries of a block stay in the CPU
+#: cache.
+BLOCK_SIZE = 4096
 
 
 def _sqrt(z: np.ndarray) -> np.ndarray:
@@ -191,8 +192,8 @@ def monic_roots(coeffs: np.ndarray, rtol: float = 1e-10,
     if c.shape[0] != 4:
         return _companion_roots(c.T).T
     x = np.empty(c.shape, dtype=complex)
-    for start in range(0, c.shape[1], _BLOCK):
-        block = slice(start, start + _BLOCK)
+    for start in range(0, c.shape[1], BLOCK_SIZE):
+        block = slice(start, start + BLOCK_SIZE)
         x[:, block] = _quartic_roots(c[:, block], rtol, newton_steps)
     return x
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
-from ..roots import damping_ratio, monic_roots
+from ..roots import BLOCK_SIZE, damping_ratio, monic_roots
 from .point_mass import RotorBearingSystem
 
 __all__ = ["AffineSupportModel", "whirl_polynomials"]
@@ -143,8 +143,13 @@ class AffineSupportModel:
         """Least-stable damping ratio min(-Re s/|s|) for arrays of supports [-]."""
         k, c = np.broadcast_arrays(np.asarray(k_e, float), np.asarray(c_e, float))
         if self.isotropic:
-            r = self._whirl_roots(k.ravel(), c.ravel())
-            return damping_ratio(r).min(axis=0).reshape(k.shape)
+            # block by block: the coefficients, roots and damping of a block stay in cache
+            k, c, shape = k.ravel(), c.ravel(), k.shape
+            zeta = np.empty(k.shape)
+            for start in range(0, k.size, BLOCK_SIZE):
+                b = slice(start, start + BLOCK_SIZE)
+                zeta[b] = damping_ratio(self._whirl_roots(k[b], c[b])).min(axis=0)
+            return zeta.reshape(shape)
         return damping_ratio(self.eigenvalues(k, c)).min(axis=-1)
 
     def _whirl_roots(self, k: np.ndarray, c: np.ndarray) -> np.ndarray:
