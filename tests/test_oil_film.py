@@ -202,7 +202,7 @@ def test_wrapping_film_system_in_zigzag_order_equals_a_dense_solve():
     cells its matrix has bandwidth 2 n_z, and the banded Cholesky solution with cavitated
     unknowns held at zero equals numpy's dense solve of the same matrix, as does its
     matrix-vector product."""
-    from stabkit.film.incompressible import CyclicReynoldsMatrix
+    from stabkit.film.incompressible import MatrixStructure, ReynoldsMatrix
 
     rng = np.random.default_rng(7)
     cells, nz = 12, 3
@@ -211,19 +211,21 @@ def test_wrapping_film_system_in_zigzag_order_equals_a_dense_solve():
     g_z = rng.uniform(1.0, 2.0, (cells, nz - 1))    # to the next axial cell
     A = np.zeros((n, n))
     idx = np.arange(n).reshape(cells, nz)
+    entries = []                                    # (row, column, value) above the diagonal
     for i in range(cells):
         for z in range(nz):
             a, b = idx[i, z], idx[(i + 1) % cells, z]
             A[a, b] = A[b, a] = -g_t[i, z]
+            entries.append((a, b, -g_t[i, z]))
             if z < nz - 1:
                 A[a, a + 1] = A[a + 1, a] = -g_z[i, z]
+                entries.append((a, a + 1, -g_z[i, z]))
     diag = -A.sum(axis=1) + rng.uniform(0.5, 1.0, n)   # diagonally dominant: SPD
-    offsets = {1: np.where(np.arange(n - 1) % nz != nz - 1, np.diag(A, 1), 0.0),
-               nz: np.diag(A, nz)}
-    seam = [(np.array([cells - 1]), np.array([0]), g_t[-1:])]
-    system = CyclicReynoldsMatrix(diag, offsets, seam, nz)
+    rows, cols, values = (np.array(v) for v in zip(*entries))
+    structure = MatrixStructure.ordered(rows.astype(int), cols.astype(int), n, zigzag=nz)
+    system = ReynoldsMatrix(structure, diag, values)
     np.fill_diagonal(A, diag)
-    assert system.u == 2 * nz
+    assert structure.bandwidth == 2 * nz
     x = rng.normal(size=n)
     np.testing.assert_allclose(system.matvec(x), A @ x, rtol=1e-13)
     cav = np.zeros(n, bool)

@@ -52,7 +52,7 @@ from .flow_regime import turbulence_factors
 from .geometry import BearingGeometry
 from .mesh import Mesh, build_mesh
 
-__all__ = ["BandedReynoldsMatrix", "CyclicReynoldsMatrix", "FilmSolution", "ReynoldsProblem",
+__all__ = ["FilmSolution", "MatrixStructure", "ReynoldsMatrix", "ReynoldsProblem",
            "contact_radius", "minimum_film_thickness", "solve_film"]
 
 
@@ -178,20 +178,60 @@ def attitude_angle(force: np.ndarray, eccentricity: np.ndarray) -> float:
     return float((ecc_dir - load_dir + np.pi) % (2 * np.pi) - np.pi)
 
 
-class _Operator:
-    """Assembled discrete Reynolds operator for one journal position."""
+@dataclass(frozen=True)
+class _Grid:
+    """A mesh with what every film solve on it reuses: the film thickness of the centred
+    journal, cos and sin at the faces and cell centres, and the matrix structure."""
 
-    def __init__(self, problem: "ReynoldsProblem", mesh: Mesh, e_x: float, e_y: float):
-        g, m = problem.geometry, mesh
-        self.mesh = m
-        nz = m.n_z
+    mesh: Mesh
+    structure: "MatrixStructure"
+    inner: np.ndarray            # faces between two cells
+    dir_faces: np.ndarray        # faces to a fixed pressure
+    dir_cell: np.ndarray         # the cell of each of those
+    dist_z: np.ndarray           # axial distances between centres, the last to the end
+    h_face: np.ndarray
+    h_cell: np.ndarray
+    trig_face: tuple[np.ndarray, np.ndarray]
+    trig_cell: tuple[np.ndarray, np.ndarray]
+
+    @classmethod
+    def build(cls, geometry: BearingGeometry, m: Mesh) -> "_Grid":
         fl, fr = m.face_left, m.face_right
         # face film thickness: the mean of the two sides' lobes (they agree where lobes meet)
         lobe_l = np.where(fl >= 0, m.lobe[np.maximum(fl, 0)], m.lobe[np.maximum(fr, 0)])
         lobe_r = np.where(fr >= 0, m.lobe[np.maximum(fr, 0)], lobe_l)
-        Hf = 0.5 * (g.film_thickness(m.face_theta, lobe_l, e_x, e_y)
-                    + g.film_thickness(m.face_theta, lobe_r, e_x, e_y))
-        Hc = g.film_thickness(m.theta, m.lobe, e_x, e_y)
+        h_face = 0.5 * (geometry.film_thickness(m.face_theta, lobe_l, 0.0, 0.0)
+                        + geometry.film_thickness(m.face_theta, lobe_r, 0.0, 0.0))
+        inner = (fl >= 0) & (fr >= 0)
+        dir_faces = np.flatnonzero(~inner)
+        dir_cell = np.where(fl[~inner] >= 0, fl[~inner], fr[~inner])
+        nz = m.n_z
+        dist_z = np.empty(nz)
+        dist_z[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
+        dist_z[-1] = 0.5 * m.dzeta[-1]
+        # off-diagonal entries in the theta-major numbering: axial neighbours, then the
+        # two cells of each inner theta face
+        cell = np.arange(m.size).reshape(m.n_theta, nz)
+        inner_faces = np.flatnonzero(inner)
+        rows = np.concatenate([cell[:, :-1].ravel(), cell[fl[inner_faces]].ravel()])
+        cols = np.concatenate([cell[:, 1:].ravel(), cell[fr[inner_faces]].ravel()])
+        wraps = bool(np.any(fr[inner_faces] != fl[inner_faces] + 1))
+        return cls(m, MatrixStructure.ordered(rows, cols, m.size, nz if wraps else None),
+                   inner_faces, dir_faces, dir_cell, dist_z, h_face,
+                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0),
+                   (np.cos(m.face_theta), np.sin(m.face_theta)),
+                   (np.cos(m.theta), np.sin(m.theta)))
+
+
+class _Operator:
+    """Assembled discrete Reynolds operator for one journal position."""
+
+    def __init__(self, problem: "ReynoldsProblem", grid: _Grid, e_x: float, e_y: float):
+        m = grid.mesh
+        self.grid, self.mesh = grid, m
+        # the journal displacement enters the film thickness as -e_x cos - e_y sin
+        Hf = grid.h_face - e_x * grid.trig_face[0] - e_y * grid.trig_face[1]
+        Hc = grid.h_cell - e_x * grid.trig_cell[0] - e_y * grid.trig_cell[1]
         if Hf.min() <= 0 or Hc.min() <= 0:
             raise InputError(f"the journal at eccentricity ({e_x:.4g}, {e_y:.4g}) touches "
                              f"the bore (smallest film thickness {min(Hf.min(), Hc.min()):.3g} "
@@ -204,34 +244,20 @@ class _Operator:
         # conductances: theta faces (n_faces, n_z), zeta faces (n_theta, n_z), the last one
         # to the bearing end
         self.g_t = (self.a_f / m.face_distance)[:, None] * dz[None, :]
-        dist_z = np.empty(nz)
-        dist_z[:-1] = 0.5 * (dz[:-1] + dz[1:])
-        dist_z[-1] = 0.5 * dz[-1]
-        self.g_z = (self.a_c * dth)[:, None] / dist_z[None, :]
-        diag = np.zeros((m.n_theta, nz))
-        inner = (fl >= 0) & (fr >= 0)
+        self.g_z = (self.a_c * dth)[:, None] / grid.dist_z[None, :]
+        fl, fr, inner = m.face_left, m.face_right, grid.inner
+        diag = np.zeros((m.n_theta, m.n_z))
         gi = self.g_t[inner]
         diag[fl[inner]] += gi           # a cell has one east and one west face, so the
         diag[fr[inner]] += gi           # indices over the inner faces are unique
-        self.dir_faces = np.flatnonzero(~inner)
-        dir_cell = np.where(fl[~inner] >= 0, fl[~inner], fr[~inner])
-        self.dir_cell = dir_cell
-        np.add.at(diag, dir_cell, self.g_t[~inner])
+        self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
+        np.add.at(diag, self.dir_cell, self.g_t[self.dir_faces])
         gz = self.g_z
         diag[:, :-1] += gz[:, :-1]
         diag[:, 1:] += gz[:, :-1]
         diag[:, -1] += gz[:, -1]
-        # upper diagonals in the theta-major numbering: offset 1 couples (i, j) and
-        # (i, j + 1), offset n_z couples (i, j) and (i + 1, j)
-        axial = np.zeros((m.n_theta, nz))
-        axial[:, :-1] = -gz[:, :-1]
-        circ = np.zeros((m.n_theta - 1, nz))
-        step = inner & (fr == fl + 1)
-        circ[fl[step]] = -self.g_t[step]
-        wrap = inner & (fr != fl + 1)
-        offsets = {1: axial.ravel()[:-1], nz: circ.ravel()}
-        extra = [(fl[wrap], fr[wrap], self.g_t[wrap])] if wrap.any() else []
-        self.system = _system(diag.ravel(), offsets, extra, nz)
+        values = np.concatenate([-gz[:, :-1].ravel(), -gi.ravel()])
+        self.system = ReynoldsMatrix(grid.structure, diag.ravel(), values)
         self.couette = problem.couette
         self.P_fixed = m.face_pressure / problem.pressure_scale
         self.P_end = problem.end_pressure / problem.pressure_scale
@@ -286,7 +312,7 @@ class ReynoldsProblem:
     end_pressure: float = 0.0
     max_iterations: int = 200
     density: float | None = None
-    _mesh: Mesh | None = field(default=None, repr=False)
+    _grid_cache: _Grid | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.viscosity) and self.viscosity > 0):
@@ -348,12 +374,16 @@ class ReynoldsProblem:
     def mesh(self, e_x: float, e_y: float) -> Mesh:
         """The grid with the feed line of a bore fed at its largest film placed at the
         largest film of the journal at (e_x, e_y) / c (built once for any other bore)."""
-        if self.geometry.feed_at_max_film or self._mesh is None:
-            m = build_mesh(self.geometry, self.n_theta, self.n_z, e_x, e_y)
+        return self._grid(e_x, e_y).mesh
+
+    def _grid(self, e_x: float, e_y: float) -> _Grid:
+        if self.geometry.feed_at_max_film or self._grid_cache is None:
+            grid = _Grid.build(self.geometry, build_mesh(self.geometry, self.n_theta,
+                                                         self.n_z, e_x, e_y))
             if not self.geometry.feed_at_max_film:
-                self._mesh = m
-            return m
-        return self._mesh
+                self._grid_cache = grid
+            return grid
+        return self._grid_cache
 
     def solve(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
               active: np.ndarray | None = None,
@@ -388,8 +418,8 @@ class ReynoldsProblem:
         for name, v in (("e_x", e_x), ("e_y", e_y), ("v_x", v_x), ("v_y", v_y)):
             if not np.isfinite(v):
                 raise InputError(f"journal {name} must be finite, got {v}.")
-        mesh = self.mesh(*((e_x, e_y) if feed_position is None else feed_position))
-        op = _Operator(self, mesh, e_x, e_y)
+        grid = self._grid(*((e_x, e_y) if feed_position is None else feed_position))
+        op = _Operator(self, grid, e_x, e_y)
         c = self.geometry.clearance
         vel = (v_x / (c * self.omega_ref), v_y / (c * self.omega_ref))
         b = op.rhs(*vel)
@@ -398,143 +428,130 @@ class ReynoldsProblem:
         return state.solution(time.perf_counter() - t0, its, res)
 
 
-class BandedReynoldsMatrix:
-    """Symmetric positive-definite Reynolds matrix in banded (upper) storage.
+@dataclass(frozen=True)
+class MatrixStructure:
+    """Where the off-diagonal entries of a symmetric Reynolds matrix are, and the order of
+    its unknowns in which it is banded.
 
     In the theta-major numbering the matrix is banded with bandwidth n_z unless the film
-    wraps all the way round; a banded Cholesky factorisation on one BLAS thread is then far
-    cheaper than a general sparse LU (for matrices this small, threading costs twenty times
-    the work).
+    wraps all the way round. A film that wraps round the bore is numbered in a zig-zag
+    order of its theta cells, 0, N-1, 1, N-2, 2, ..., which puts every cell within two
+    places of its neighbours round the ring, the seam included, so that the matrix is
+    banded with bandwidth 2 n_z in that order (the reverse Cuthill-McKee order of a ring has
+    the same bandwidth). Banded Cholesky on one BLAS thread is then far cheaper than a
+    general sparse LU (for matrices this small, threading costs twenty times the work).
+
+    Attributes
+    ----------
+    rows, cols : ndarray of int
+        The two unknowns of each off-diagonal entry (one entry per pair).
+    order : ndarray of int
+        Unknown of each place in the banded order (new -> old).
+    lo, hi : ndarray of int
+        Places of each entry's two unknowns in that order, lo < hi.
+    bandwidth : int
+        Largest hi - lo.
     """
 
-    def __init__(self, diag: np.ndarray, offsets: dict[int, np.ndarray]):
-        self.diagonal = diag
-        self.offsets = offsets
-        self.u = max(offsets)
-        self.ab = np.zeros((self.u + 1, diag.size))
-        self.ab[self.u] = diag
-        for d, v in offsets.items():
-            self.ab[self.u - d, d:] = v
+    rows: np.ndarray
+    cols: np.ndarray
+    order: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    bandwidth: int
+
+    @classmethod
+    def ordered(cls, rows: np.ndarray, cols: np.ndarray, n: int,
+                zigzag: int | None = None) -> "MatrixStructure":
+        """The structure of n unknowns with entries at (rows, cols), in the theta-major
+        order, or in the zig-zag order of theta cells of ``zigzag`` axial unknowns each."""
+        if zigzag is None:
+            order = np.arange(n)
+        else:
+            cells = n // zigzag
+            ring = np.empty(cells, dtype=int)
+            ring[0::2] = np.arange((cells + 1) // 2)
+            ring[1::2] = np.arange(cells - 1, (cells + 1) // 2 - 1, -1)
+            order = (ring[:, None] * zigzag + np.arange(zigzag)).ravel()
+        place = np.empty(n, dtype=int)
+        place[order] = np.arange(n)
+        i, j = place[rows], place[cols]
+        lo, hi = np.minimum(i, j), np.maximum(i, j)
+        return cls(rows, cols, order, lo, hi, int((hi - lo).max()) if lo.size else 0)
+
+
+class ReynoldsMatrix:
+    """Symmetric positive-definite Reynolds matrix: its diagonal and off-diagonal values on
+    a :class:`MatrixStructure`.
+
+    A factorisation on a cavitated set factors only the pressurised rows and columns, in
+    the structure's order (which keeps them banded, with at most the same bandwidth): the
+    cavitated unknowns are zero and drop out.
+
+    Parameters
+    ----------
+    structure : MatrixStructure
+    diagonal : ndarray (n,)
+    values : ndarray
+        Off-diagonal values at (structure.rows, structure.cols).
+    """
+
+    def __init__(self, structure: MatrixStructure, diagonal: np.ndarray, values: np.ndarray):
+        self.structure = structure
+        self.diagonal = diagonal
+        self.values = values
 
     def matvec(self, x: np.ndarray) -> np.ndarray:
-        y = self.diagonal * x
-        for d, v in self.offsets.items():
-            y[:-d] += v * x[d:]
-            y[d:] += v * x[:-d]
-        return y
+        """M x."""
+        s, n = self.structure, self.diagonal.size
+        return (self.diagonal * x + np.bincount(s.rows, self.values * x[s.cols], n)
+                + np.bincount(s.cols, self.values * x[s.rows], n))
 
     def factor(self, cav: np.ndarray, extra: np.ndarray | None = None) -> "_Solver":
         """Factor of the rows and columns not in ``cav`` (the others held at zero), with an
         optional addition to the diagonal."""
-        A = self.ab.copy()
-        if extra is not None:
-            A[self.u] += extra
-        if cav.any():
-            for d in self.offsets:
-                A[self.u - d, d:][cav[:-d]] = 0.0
-                A[self.u - d, d:][cav[d:]] = 0.0
-            A[self.u, cav] = 1.0
+        s = self.structure
+        keep = ~cav[s.order]
+        kept = s.order[keep]
+        if not kept.size:
+            return _Solver(kept, np.zeros((1, 0)))
+        place = np.cumsum(keep) - 1
+        both = keep[s.lo] & keep[s.hi]
+        lo, hi = place[s.lo[both]], place[s.hi[both]]
+        u = int((hi - lo).max()) if lo.size else 0
+        diag = self.diagonal if extra is None else self.diagonal + extra
+        ab = np.zeros((u + 1, kept.size))
+        ab[u] = diag[kept]
+        ab[u + lo - hi, hi] = self.values[both]
         with one_blas_thread():
-            cho = sla.cholesky_banded(A, check_finite=False)
-        return _Solver(cav, cho=cho)
+            cho, info = _DPBTRF(ab, lower=0)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"Reynolds matrix not positive definite "
+                                        f"(LAPACK dpbtrf info {info}).")
+        return _Solver(kept, cho)
 
 
-class CyclicReynoldsMatrix(BandedReynoldsMatrix):
-    """A film that wraps round the bore, as a banded matrix in a zig-zag order.
-
-    Numbering the theta cells 0, N-1, 1, N-2, 2, ... puts every cell within two places of
-    its neighbours round the ring, the seam included, so that the matrix (theta-major, n_z
-    axial cells per theta cell) is banded with bandwidth 2 n_z in that order, and a banded
-    Cholesky factorisation replaces a general sparse LU (the reverse Cuthill-McKee order of
-    a ring has the same bandwidth).
-    """
-
-    def __init__(self, diag: np.ndarray, offsets: dict[int, np.ndarray], extra, nz: int):
-        n = diag.size
-        cells = n // nz
-        ring = np.empty(cells, dtype=int)
-        ring[0::2] = np.arange((cells + 1) // 2)
-        ring[1::2] = np.arange(cells - 1, (cells + 1) // 2 - 1, -1)
-        place = np.empty(cells, dtype=int)
-        place[ring] = np.arange(cells)
-        self.order = (ring[:, None] * nz + np.arange(nz)).ravel()   # new -> old
-        where = (place[:, None] * nz + np.arange(nz)).ravel()       # old -> new
-        rows, cols, vals = [], [], []
-        for d, v in offsets.items():
-            k = np.arange(n - d)
-            rows.append(k)
-            cols.append(k + d)
-            vals.append(v)
-        # the seam: (theta cell a, theta cell b, conductances per axial cell)
-        self.seam = [((a[:, None] * nz + np.arange(nz)).ravel(),
-                      (b[:, None] * nz + np.arange(nz)).ravel(), -g.ravel())
-                     for a, b, g in extra]
-        for a, b, v in self.seam:
-            rows.append(a)
-            cols.append(b)
-            vals.append(v)
-        vals = np.concatenate(vals)
-        nonzero = vals != 0.0        # the axial offset is 0 between theta cells
-        i = where[np.concatenate(rows)[nonzero]]
-        j = where[np.concatenate(cols)[nonzero]]
-        lo, hi = np.minimum(i, j), np.maximum(i, j)
-        self.u = int((hi - lo).max())
-        self.ab = np.zeros((self.u + 1, n))
-        self.ab[self.u, where] = diag
-        np.add.at(self.ab, (self.u + lo - hi, hi), vals[nonzero])
-        self.diagonal = diag
-        self.offsets = offsets
-
-    def matvec(self, x: np.ndarray) -> np.ndarray:
-        y = BandedReynoldsMatrix.matvec(self, x)
-        for a, b, v in self.seam:
-            y[a] += v * x[b]
-            y[b] += v * x[a]
-        return y
-
-    def factor(self, cav: np.ndarray, extra: np.ndarray | None = None) -> "_Solver":
-        c = cav[self.order]
-        A = self.ab.copy()
-        if extra is not None:
-            A[self.u] += extra[self.order]
-        if c.any():
-            # row r of the storage holds A[j - u + r, j]: cavitated row or column -> 0
-            rows = np.lib.stride_tricks.sliding_window_view(
-                np.concatenate([np.zeros(self.u, bool), c]), c.size)[:self.u]
-            A[:self.u][rows | c[None, :]] = 0.0
-            A[self.u, c] = 1.0
-        with one_blas_thread():
-            cho = sla.cholesky_banded(A, check_finite=False)
-        return _Solver(cav, cho=cho, order=self.order)
-
-
-def _system(diag, offsets, extra, nz):
-    return CyclicReynoldsMatrix(diag, offsets, extra, nz) if extra else BandedReynoldsMatrix(diag, offsets)
+_DPBTRF, _DPBTRS = sla.get_lapack_funcs(("pbtrf", "pbtrs"), dtype=float)
 
 
 @dataclass
 class _Solver:
-    """Solves with a banded Cholesky factor (in the zig-zag order of a :class:`CyclicReynoldsMatrix`
-    film when ``order`` is given); the cavitated unknowns stay zero."""
+    """Solves with the banded Cholesky factor of the pressurised unknowns ``kept`` (in the
+    factor's order); the cavitated unknowns stay zero."""
 
-    cav: np.ndarray
+    kept: np.ndarray
     cho: np.ndarray
-    order: np.ndarray | None = None
 
     def solve(self, b: np.ndarray) -> np.ndarray:
-        rhs = b.copy()
-        rhs[self.cav] = 0.0
-        if self.order is None:
+        x = np.zeros_like(b)
+        if self.kept.size:
             with one_blas_thread():
-                return sla.cho_solve_banded((self.cho, False), rhs, check_finite=False)
-        x = np.empty_like(rhs)
-        with one_blas_thread():
-            x[self.order] = sla.cho_solve_banded((self.cho, False), rhs[self.order],
-                                                 check_finite=False)
+                y, _ = _DPBTRS(self.cho, b[self.kept], lower=0)
+            x[self.kept] = y
         return x
 
 
-def _active_set(system: BandedReynoldsMatrix, b: np.ndarray, active: np.ndarray | None,
+def _active_set(system: ReynoldsMatrix, b: np.ndarray, active: np.ndarray | None,
                 max_iterations: int):
     """Primal-dual active-set solution of P >= 0, M P - b >= 0, P (M P - b) = 0."""
     n = b.size
@@ -662,13 +679,14 @@ class _State:
                                        ratio_z[:, :-1])
         return ratio_t, ratio_z
 
-    def perturbation(self, boundary: bool = True, feed_follows: bool = False
-                     ) -> tuple[np.ndarray, np.ndarray]:
+    def perturbation(self, boundary: bool = True, feed_follows: bool = False,
+                     damping: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
         """Stiffness K [N/m] and damping C [N s/m] from four right-hand sides.
 
         ``boundary=False`` skips the sub-cell placement of the film boundary: the exact
         derivative of the discrete force on the current cavitated set, which is what
-        Newton's method wants (and needs no new factorisation).
+        Newton's method wants (and needs no new factorisation). ``damping=False`` solves
+        only the two right-hand sides of K and returns None for C.
 
         The perturbation is that of the discrete equations on this solution's grid, so the
         feed line of a bore fed at its largest film stays where this solution put it, fixed
@@ -678,54 +696,53 @@ class _State:
         force of :meth:`ReynoldsProblem.solve` with its default feed line, which Newton's
         method for the static equilibrium wants. It changes no other bore.
         """
-        op, m, pr = self.op, self.op.mesh, self.problem
-        rhs = np.zeros((m.size, 4))
+        op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
         P = self.P.reshape(m.n_theta, m.n_z)
+        inner = grid.inner
+        fl, fr = m.face_left[inner], m.face_right[inner]
+        # d/dX and d/dY of b - M P: dH/dX = -cos(theta), dH/dY = -sin(theta); axis 0 is
+        # the direction
+        dHf = -np.stack(grid.trig_face)
+        dHc = -np.stack(grid.trig_cell)
+        r = -pr.couette * (dHf[:, m.east] - dHf[:, m.west])[:, :, None] * m.dzeta
+        dgt = (op.da_f * dHf / m.face_distance)[:, :, None] * m.dzeta
+        dgz = (op.da_c * dHc * m.dtheta)[:, :, None] / grid.dist_z
+        dgt_inner, dgz_inner = dgt[:, inner], dgz[:, :, :-1]
         if boundary:
             ratio, ratio_z = self._boundary_ratios()
-        else:
-            ratio = np.ones((m.face_left.size, m.n_z))
-            ratio_z = np.ones((m.n_theta, m.n_z - 1))
-        fl, fr = m.face_left, m.face_right
-        inner = (fl >= 0) & (fr >= 0)
-        dist_z = np.empty(m.n_z)
-        dist_z[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
-        dist_z[-1] = 0.5 * m.dzeta[-1]
-        # d/dX and d/dY of b - M P: dH/dX = -cos(theta), dH/dY = -sin(theta)
-        for col, trig in ((0, np.cos), (1, np.sin)):
-            dHf = -trig(m.face_theta)
-            dHc = -trig(m.theta)
-            r = -pr.couette * (dHf[m.east] - dHf[m.west])[:, None] * m.dzeta[None, :]
-            dgt = (op.da_f * dHf / m.face_distance)[:, None] * m.dzeta[None, :]
-            # flux change through inner faces: dg (P_right - P_left) into left, out of right
-            dflux = (dgt * ratio)[inner] * (P[fr[inner]] - P[fl[inner]])
-            r[fl[inner]] += dflux
-            r[fr[inner]] -= dflux
-            dcell = op.dir_cell
-            Pd = op.P_fixed[op.dir_faces][:, None]
-            np.add.at(r, dcell, dgt[op.dir_faces] * (Pd - P[dcell]))
-            dgz = (op.da_c * dHc * m.dtheta)[:, None] / dist_z[None, :]
-            dz_flux = dgz[:, :-1] * ratio_z * (P[:, 1:] - P[:, :-1])
-            r[:, :-1] += dz_flux
-            r[:, 1:] -= dz_flux
-            r[:, -1] += dgz[:, -1] * (op.P_end - P[:, -1])
-            rhs[:, col] = r.ravel()
-        rhs[:, 2] = 2 * op._squeeze(1.0, 0.0).ravel()
-        rhs[:, 3] = 2 * op._squeeze(0.0, 1.0).ravel()
-        extra = np.zeros((m.n_theta, m.n_z))
-        g_extra = op.g_t * (ratio - 1.0)
-        extra[fl[inner]] += g_extra[inner]
-        extra[fr[inner]] += g_extra[inner]
-        gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
-        extra[:, :-1] += gz_extra
-        extra[:, 1:] += gz_extra
-        extra = extra.ravel() * ~self.cav
-        solver = op.system.factor(self.cav, extra) if np.any(extra) else self.solver
-        sol = solver.solve(rhs)
-        dF = np.column_stack([self._force(sol[:, k]) for k in range(4)]) * pr.force_scale
+            dgt_inner, dgz_inner = dgt_inner * ratio[inner], dgz_inner * ratio_z
+        # flux change through inner faces: dg (P_right - P_left) into left, out of right
+        dflux = dgt_inner * (P[fr] - P[fl])
+        r[:, fl] += dflux
+        r[:, fr] -= dflux
+        Pd = op.P_fixed[op.dir_faces][:, None]
+        np.add.at(r, (slice(None), op.dir_cell), dgt[:, op.dir_faces] * (Pd - P[op.dir_cell]))
+        dz_flux = dgz_inner * (P[:, 1:] - P[:, :-1])
+        r[:, :, :-1] += dz_flux
+        r[:, :, 1:] -= dz_flux
+        r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
+        columns = [r[0].ravel(), r[1].ravel()]
+        if damping:
+            columns += [2 * op._squeeze(1.0, 0.0).ravel(), 2 * op._squeeze(0.0, 1.0).ravel()]
+        solver = self.solver
+        if boundary:
+            extra = np.zeros((m.n_theta, m.n_z))
+            g_extra = op.g_t[inner] * (ratio[inner] - 1.0)
+            extra[fl] += g_extra
+            extra[fr] += g_extra
+            gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
+            extra[:, :-1] += gz_extra
+            extra[:, 1:] += gz_extra
+            extra = extra.ravel() * ~self.cav
+            if np.any(extra):
+                solver = op.system.factor(self.cav, extra)
+        sol = solver.solve(np.column_stack(columns))
+        Pm = np.einsum("ijk,j->ik", sol.reshape(m.n_theta, m.n_z, -1), m.dzeta)
+        int_cos, int_sin = m.cell_trig
+        dF = -np.array([int_cos @ Pm, int_sin @ Pm]) * pr.force_scale
         c = pr.geometry.clearance
         K = -dF[:, :2] / c
-        C = -dF[:, 2:] / (c * pr.omega_ref)
+        C = -dF[:, 2:] / (c * pr.omega_ref) if damping else None
         e = self.eccentricity
         if feed_follows and pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
             # the feed line turns with the journal: a tangential displacement turns the
@@ -872,6 +889,14 @@ def equilibrium(problem: ReynoldsProblem, load, start=None, tol: float = 1e-10,
 def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
                  max_iterations: int) -> Equilibrium:
     W = load_vector(load)
+    e, sol, its, res = _equilibrium_position(problem, W, start, tol, max_iterations)
+    K, C = sol.state.perturbation()
+    return Equilibrium(e, W, sol, K, C, its, res)
+
+
+def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: float,
+                          max_iterations: int):
+    """(position, film solution, iterations, residual) of the equilibrium under W."""
     active = None
     if start is not None:
         e = np.asarray(start, dtype=float)
@@ -881,9 +906,8 @@ def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
         coarse = ReynoldsProblem(problem.geometry, problem.viscosity, problem.speed,
                                  problem.n_theta // 4, max(problem.n_z // 2, 4),
                                  end_pressure=problem.end_pressure, density=problem.density)
-        rough = equilibrium(coarse, W, tol=1e-6)
-        e = rough.eccentricity
-        active = _transfer(rough.solution, problem.mesh(*e))
+        e, rough, _, _ = _equilibrium_position(coarse, W, None, 1e-6, 60)
+        active = _transfer(rough, problem.mesh(*e))
     else:                     # half way to the bore, 45 degrees ahead of the load
         a = np.arctan2(W[1], W[0]) + np.pi / 4
         u = np.array([np.cos(a), np.sin(a)])
@@ -893,13 +917,11 @@ def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
 
     def evaluate(pos, previous):
         active = previous.cavitated.ravel() if previous is not None else first_active
-        sol, K, _ = coefficients_at(problem, *pos, active=active, boundary=False,
-                                    feed_follows=True)
-        return sol, K
+        sol = problem.solve(*pos, active=active)
+        return sol, sol.state.perturbation(boundary=False, feed_follows=True,
+                                           damping=False)[0]
 
-    e, sol, its, res = newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
-    K, C = sol.state.perturbation()
-    return Equilibrium(e, W, sol, K, C, its, res)
+    return newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
 
 
 def load_vector(load) -> np.ndarray:
