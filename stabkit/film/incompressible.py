@@ -520,11 +520,11 @@ class ReynoldsMatrix:
         lo, hi = place[s.lo[both]], place[s.hi[both]]
         u = int((hi - lo).max()) if lo.size else 0
         diag = self.diagonal if extra is None else self.diagonal + extra
-        ab = np.zeros((u + 1, kept.size))
-        ab[u] = diag[kept]
-        ab[u + lo - hi, hi] = self.values[both]
+        ab = np.zeros((u + 1, kept.size))       # LAPACK lower band storage
+        ab[0] = diag[kept]
+        ab[hi - lo, lo] = self.values[both]
         with one_blas_thread():
-            cho, info = _DPBTRF(ab, lower=0)
+            cho, info = _DPBTRF(ab, lower=1)
         if info != 0:
             raise np.linalg.LinAlgError(f"Reynolds matrix not positive definite "
                                         f"(LAPACK dpbtrf info {info}).")
@@ -546,7 +546,7 @@ class _Solver:
         x = np.zeros_like(b)
         if self.kept.size:
             with one_blas_thread():
-                y, _ = _DPBTRS(self.cho, b[self.kept], lower=0)
+                y, _ = _DPBTRS(self.cho, b[self.kept], lower=1)
             x[self.kept] = y
         return x
 
@@ -558,23 +558,27 @@ def _active_set(system: ReynoldsMatrix, b: np.ndarray, active: np.ndarray | None
     cav = np.zeros(n, bool) if active is None or active.size != n else active.copy()
     diag = system.diagonal
     history = set()
-    P = np.zeros(n)
-    res = np.inf
+    P = w = np.zeros(n)
     for it in range(1, max_iterations + 1):
         solver = system.factor(cav)
         P = solver.solve(b)
         w = system.matvec(P) - b
         new = (w - diag * P) > 0        # cavitated: multiplier wins over pressure
-        scale = max(np.abs(P).max(), 1e-300)
-        res = float(np.abs(np.minimum(P, w / diag)).max() / scale)
         if np.array_equal(new, cav):
-            return P, cav, solver, it, res
+            return P, cav, solver, it, _complementarity(P, w, diag)
         key = new.tobytes()
         if key in history:
             break
         history.add(key)
         cav = new
-    raise ConvergenceError("Swift-Stieber active-set iteration did not settle", res, it, P)
+    raise ConvergenceError("Swift-Stieber active-set iteration did not settle",
+                           _complementarity(P, w, diag), it, P)
+
+
+def _complementarity(P: np.ndarray, w: np.ndarray, diag: np.ndarray) -> float:
+    """max|min(P, w / diag)| relative to max|P| [-]."""
+    scale = max(np.abs(P).max(), 1e-300)
+    return float(np.abs(np.minimum(P, w / diag)).max() / scale)
 
 
 @dataclass
@@ -766,12 +770,16 @@ def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndar
     value means there is none); spacing: distance between those two; delta: distance to the
     cavitated cell; rows: where the boundary lies.
     """
+    out = np.ones(rows.shape)
+    near, far, spacing, delta = (np.broadcast_to(x, rows.shape)[rows]
+                                 for x in (near, far, spacing, delta))
     with np.errstate(divide="ignore", invalid="ignore"):
         d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
                                                       - np.sqrt(np.maximum(near, 0)))
-    ok = rows & np.isfinite(d) & (far > near) & (near > 0)
+    ok = np.isfinite(d) & (far > near) & (near > 0)
     d = np.clip(np.where(ok, d, delta), 0.05 * delta, delta)
-    return np.where(ok, delta / d, 1.0)
+    out[rows] = np.where(ok, delta / d, 1.0)
+    return out
 
 
 def solve_film(geometry: BearingGeometry, viscosity: float, speed: float, e_x: float,
@@ -1000,7 +1008,8 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
             if lam < 1e-4:
                 raise _no_equilibrium(sol.force, W, eps, wall, res, it, e)
         e, (sol, K), res = trial, new, new_res
-        wall = contact_radius(geometry, e)
+        if lam < 1.0:                 # else wall is already that of e = e + step
+            wall = contact_radius(geometry, e)
         if np.hypot(*e) > 0.99 * wall and res > tol:
             raise _no_equilibrium(sol.force, W, float(np.hypot(*e)), wall, res, it, e)
     raise ConvergenceError("static equilibrium did not converge", res, max_iterations, e)
@@ -1043,9 +1052,8 @@ def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
         return 1.0
     cos, sin, base = _bore_profile(geometry)
     proj = (e[0] * cos + e[1] * sin) / n
-    with np.errstate(divide="ignore"):
-        r = np.where(proj > 0, base / np.where(proj > 0, proj, 1.0), np.inf)
-    return float(r.min())
+    towards = proj > 0
+    return float((base[towards] / proj[towards]).min()) if towards.any() else np.inf
 
 
 def minimum_film_thickness(geometry: BearingGeometry, e_x, e_y):
