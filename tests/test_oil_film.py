@@ -211,19 +211,20 @@ def test_wrapping_film_system_in_zigzag_order_equals_a_dense_solve():
     g_z = rng.uniform(1.0, 2.0, (cells, nz - 1))    # to the next axial cell
     A = np.zeros((n, n))
     idx = np.arange(n).reshape(cells, nz)
-    entries = []                                    # (row, column, value) above the diagonal
+    circumferential, axial = [], []                  # (row, column, value) entries
     for i in range(cells):
         for z in range(nz):
             a, b = idx[i, z], idx[(i + 1) % cells, z]
             A[a, b] = A[b, a] = -g_t[i, z]
-            entries.append((a, b, -g_t[i, z]))
+            circumferential.append((a, b, -g_t[i, z]))
             if z < nz - 1:
                 A[a, a + 1] = A[a + 1, a] = -g_z[i, z]
-                entries.append((a, a + 1, -g_z[i, z]))
+                axial.append((a, a + 1, -g_z[i, z]))
     diag = -A.sum(axis=1) + rng.uniform(0.5, 1.0, n)   # diagonally dominant: SPD
-    rows, cols, values = (np.array(v) for v in zip(*entries))
-    structure = MatrixStructure.ordered(rows.astype(int), cols.astype(int), n, zigzag=nz)
-    system = ReynoldsMatrix(structure, diag, values)
+    entries = [np.array(e).T for e in (circumferential, axial)]
+    structure = MatrixStructure.ordered([(e[0].astype(int), e[1].astype(int))
+                                         for e in entries], n, zigzag=nz)
+    system = ReynoldsMatrix(structure, diag, np.concatenate([e[2] for e in entries]))
     np.fill_diagonal(A, diag)
     assert structure.bandwidth == 2 * nz
     x = rng.normal(size=n)

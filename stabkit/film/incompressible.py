@@ -193,6 +193,7 @@ class _Grid:
     h_cell: np.ndarray
     trig_face: tuple[np.ndarray, np.ndarray]
     trig_cell: tuple[np.ndarray, np.ndarray]
+    force_weights: np.ndarray    # (n, 2): the dimensionless force is force_weights.T @ P
 
     @classmethod
     def build(cls, geometry: BearingGeometry, m: Mesh) -> "_Grid":
@@ -213,14 +214,17 @@ class _Grid:
         # two cells of each inner theta face
         cell = np.arange(m.size).reshape(m.n_theta, nz)
         inner_faces = np.flatnonzero(inner)
-        rows = np.concatenate([cell[:, :-1].ravel(), cell[fl[inner_faces]].ravel()])
-        cols = np.concatenate([cell[:, 1:].ravel(), cell[fr[inner_faces]].ravel()])
+        couplings = [(cell[:, :-1].ravel(), cell[:, 1:].ravel()),
+                     (cell[fl[inner_faces]].ravel(), cell[fr[inner_faces]].ravel())]
         wraps = bool(np.any(fr[inner_faces] != fl[inner_faces] + 1))
-        return cls(m, MatrixStructure.ordered(rows, cols, m.size, nz if wraps else None),
+        int_cos, int_sin = m.cell_trig
+        weights = -np.stack([np.outer(int_cos, m.dzeta).ravel(),
+                             np.outer(int_sin, m.dzeta).ravel()], axis=1)
+        return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
                    inner_faces, dir_faces, dir_cell, dist_z, h_face,
                    geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0),
                    (np.cos(m.face_theta), np.sin(m.face_theta)),
-                   (np.cos(m.theta), np.sin(m.theta)))
+                   (np.cos(m.theta), np.sin(m.theta)), weights)
 
 
 class _Operator:
@@ -445,6 +449,8 @@ class MatrixStructure:
     ----------
     rows, cols : ndarray of int
         The two unknowns of each off-diagonal entry (one entry per pair).
+    groups : tuple of slice
+        Parts of rows and cols in which no unknown appears twice in either.
     order : ndarray of int
         Unknown of each place in the banded order (new -> old).
     lo, hi : ndarray of int
@@ -455,16 +461,19 @@ class MatrixStructure:
 
     rows: np.ndarray
     cols: np.ndarray
+    groups: tuple[slice, ...]
     order: np.ndarray
     lo: np.ndarray
     hi: np.ndarray
     bandwidth: int
 
     @classmethod
-    def ordered(cls, rows: np.ndarray, cols: np.ndarray, n: int,
+    def ordered(cls, couplings: list[tuple[np.ndarray, np.ndarray]], n: int,
                 zigzag: int | None = None) -> "MatrixStructure":
-        """The structure of n unknowns with entries at (rows, cols), in the theta-major
-        order, or in the zig-zag order of theta cells of ``zigzag`` axial unknowns each."""
+        """The structure of n unknowns with off-diagonal entries at the pairs (rows, cols)
+        of each coupling (no unknown twice among the rows of one, nor among its columns),
+        in the theta-major order, or in the zig-zag order of theta cells of ``zigzag``
+        axial unknowns each."""
         if zigzag is None:
             order = np.arange(n)
         else:
@@ -473,11 +482,15 @@ class MatrixStructure:
             ring[0::2] = np.arange((cells + 1) // 2)
             ring[1::2] = np.arange(cells - 1, (cells + 1) // 2 - 1, -1)
             order = (ring[:, None] * zigzag + np.arange(zigzag)).ravel()
+        ends = np.cumsum([0] + [r.size for r, _ in couplings])
+        groups = tuple(slice(a, b) for a, b in zip(ends[:-1], ends[1:]))
+        rows = np.concatenate([r for r, _ in couplings])
+        cols = np.concatenate([c for _, c in couplings])
         place = np.empty(n, dtype=int)
         place[order] = np.arange(n)
         i, j = place[rows], place[cols]
         lo, hi = np.minimum(i, j), np.maximum(i, j)
-        return cls(rows, cols, order, lo, hi, int((hi - lo).max()) if lo.size else 0)
+        return cls(rows, cols, groups, order, lo, hi, int((hi - lo).max()) if lo.size else 0)
 
 
 class ReynoldsMatrix:
@@ -503,9 +516,13 @@ class ReynoldsMatrix:
 
     def matvec(self, x: np.ndarray) -> np.ndarray:
         """M x."""
-        s, n = self.structure, self.diagonal.size
-        return (self.diagonal * x + np.bincount(s.rows, self.values * x[s.cols], n)
-                + np.bincount(s.cols, self.values * x[s.rows], n))
+        s = self.structure
+        y = self.diagonal * x
+        for part in s.groups:
+            rows, cols, v = s.rows[part], s.cols[part], self.values[part]
+            y[rows] += v * x[cols]
+            y[cols] += v * x[rows]
+        return y
 
     def factor(self, cav: np.ndarray, extra: np.ndarray | None = None) -> "_Solver":
         """Factor of the rows and columns not in ``cav`` (the others held at zero), with an
@@ -515,12 +532,13 @@ class ReynoldsMatrix:
         kept = s.order[keep]
         if not kept.size:
             return _Solver(kept, np.zeros((1, 0)))
-        place = np.cumsum(keep) - 1
+        place = np.zeros(keep.size, dtype=int)
+        place[keep] = np.arange(kept.size)
         both = keep[s.lo] & keep[s.hi]
         lo, hi = place[s.lo[both]], place[s.hi[both]]
         u = int((hi - lo).max()) if lo.size else 0
         diag = self.diagonal if extra is None else self.diagonal + extra
-        ab = np.zeros((u + 1, kept.size))       # LAPACK lower band storage
+        ab = np.zeros((u + 1, kept.size), order="F")     # LAPACK lower band storage
         ab[0] = diag[kept]
         ab[hi - lo, lo] = self.values[both]
         with one_blas_thread():
@@ -543,10 +561,11 @@ class _Solver:
     cho: np.ndarray
 
     def solve(self, b: np.ndarray) -> np.ndarray:
-        x = np.zeros_like(b)
+        x = np.zeros(b.shape)
         if self.kept.size:
+            rhs = b[self.kept] if b.ndim == 1 else b.T[:, self.kept].T    # Fortran order
             with one_blas_thread():
-                y, _ = _DPBTRS(self.cho, b[self.kept], lower=1)
+                y, _ = _DPBTRS(self.cho, rhs, lower=1)
             x[self.kept] = y
         return x
 
@@ -683,14 +702,17 @@ class _State:
                                        ratio_z[:, :-1])
         return ratio_t, ratio_z
 
-    def perturbation(self, boundary: bool = True, feed_follows: bool = False,
-                     damping: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
+    def perturbation(self, boundary: bool = True, feed_follows: bool = False
+                     ) -> tuple[np.ndarray, np.ndarray]:
         """Stiffness K [N/m] and damping C [N s/m] from four right-hand sides.
+
+        The derivatives of the force dF = w^T M^-1 r (w the force weights, r the four
+        right-hand sides for d/dX, d/dY, d/dX', d/dY') are taken in the adjoint form
+        (M^-1 w)^T r: two solves, for the two force components, instead of four.
 
         ``boundary=False`` skips the sub-cell placement of the film boundary: the exact
         derivative of the discrete force on the current cavitated set, which is what
-        Newton's method wants (and needs no new factorisation). ``damping=False`` solves
-        only the two right-hand sides of K and returns None for C.
+        Newton's method wants (and needs no new factorisation).
 
         The perturbation is that of the discrete equations on this solution's grid, so the
         feed line of a bore fed at its largest film stays where this solution put it, fixed
@@ -725,9 +747,8 @@ class _State:
         r[:, :, :-1] += dz_flux
         r[:, :, 1:] -= dz_flux
         r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
-        columns = [r[0].ravel(), r[1].ravel()]
-        if damping:
-            columns += [2 * op._squeeze(1.0, 0.0).ravel(), 2 * op._squeeze(0.0, 1.0).ravel()]
+        columns = [r[0].ravel(), r[1].ravel(), 2 * op._squeeze(1.0, 0.0).ravel(),
+                   2 * op._squeeze(0.0, 1.0).ravel()]
         solver = self.solver
         if boundary:
             extra = np.zeros((m.n_theta, m.n_z))
@@ -740,13 +761,11 @@ class _State:
             extra = extra.ravel() * ~self.cav
             if np.any(extra):
                 solver = op.system.factor(self.cav, extra)
-        sol = solver.solve(np.column_stack(columns))
-        Pm = np.einsum("ijk,j->ik", sol.reshape(m.n_theta, m.n_z, -1), m.dzeta)
-        int_cos, int_sin = m.cell_trig
-        dF = -np.array([int_cos @ Pm, int_sin @ Pm]) * pr.force_scale
+        adjoint = solver.solve(grid.force_weights)      # zero on the cavitated set
+        dF = adjoint.T @ np.column_stack(columns) * pr.force_scale
         c = pr.geometry.clearance
         K = -dF[:, :2] / c
-        C = -dF[:, 2:] / (c * pr.omega_ref) if damping else None
+        C = -dF[:, 2:] / (c * pr.omega_ref)
         e = self.eccentricity
         if feed_follows and pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
             # the feed line turns with the journal: a tangential displacement turns the
@@ -926,8 +945,7 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
     def evaluate(pos, previous):
         active = previous.cavitated.ravel() if previous is not None else first_active
         sol = problem.solve(*pos, active=active)
-        return sol, sol.state.perturbation(boundary=False, feed_follows=True,
-                                           damping=False)[0]
+        return sol, sol.state.perturbation(boundary=False, feed_follows=True)[0]
 
     return newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
 
