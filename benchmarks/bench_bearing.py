@@ -9,7 +9,10 @@ equilibrium by Newton and the perturbation coefficients), the accuracy of eps, a
 the coefficients against stabkit on a 4 x finer grid, and, when a ROSS 3.x environment is
 given, ROSS's time and accuracy on the same case measured in the same run
 (benchmarks/ross_reference.py runs in that environment; ROSS is not a dependency).
-Target: at most 30 ms, and at least 10 times faster than ROSS at equal or better accuracy.
+The machine's calibration figure (the python-control per-point loop of bench_map.py, about
+2.65 ms on an idle machine) is printed beside it, so that figures from a busy machine can be
+scaled. Target (issue 15): at most 5 ms, and at least 30 times faster than ROSS at equal or
+better accuracy.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from bench_map import time_loop_per_point
 from stabkit import BearingGeometry, JournalBearing, Oil
 
 CASE = dict(D=0.1, L=0.05, c=100e-6, mu=0.02, rpm=3000.0, load=2500.0, groove_deg=20.0)
@@ -67,7 +71,7 @@ def run_ross(python: str) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--ross", help="python of a ROSS 3.x virtual environment")
-    ap.add_argument("--repeats", type=int, default=15)
+    ap.add_argument("--repeats", type=int, default=31)
     args = ap.parse_args()
     stabkit_solve()                                     # import and first-call costs
     times, eq = [], None
@@ -79,9 +83,12 @@ def main() -> None:
     ref = summary(fine.eccentricity_ratio, np.degrees(fine.attitude_angle), fine.K, fine.C)
     ours = summary(eq.eccentricity_ratio, np.degrees(eq.attitude_angle), eq.K, eq.C)
     t_ours = statistics.median(times)
+    calibration = statistics.median(time_loop_per_point())
     print("two-axial-groove bearing, L/D = 1/2, S = 0.5; reference: stabkit on 576 x 48")
+    print(f"  calibration: python-control loop {calibration * 1e3:.2f} ms per point "
+          "(idle machine about 2.65 ms)")
     print(f"  stabkit default grid: {t_ours * 1e3:7.2f} ms median of {args.repeats} "
-          f"(target <= 30 ms); eps {ours['eps']:.4f}, attitude {ours['attitude_deg']:.2f} deg")
+          f"(target <= 5 ms); eps {ours['eps']:.4f}, attitude {ours['attitude_deg']:.2f} deg")
     print(f"    errors: {json.dumps({k: round(v, 5) for k, v in errors(ours, ref).items()})}")
     print(f"  reference: eps {ref['eps']:.4f}, attitude {ref['attitude_deg']:.2f} deg")
     if not args.ross:
@@ -98,7 +105,7 @@ def main() -> None:
         cells = grid["grid_per_land"]
         print(f"  ROSS {name:<12} ({cells['total_ex_film']} x {cells['total_ez_film']} x "
               f"{cells['total_ey_film']} per land): {t * 1e3:8.1f} ms median, "
-              f"{t / t_ours:6.1f} x stabkit; errors "
+              f"{t / t_ours:6.1f} x stabkit (target >= 30 x); errors "
               f"{json.dumps({k: round(v, 5) for k, v in errors(res, ref).items()})}")
 
 

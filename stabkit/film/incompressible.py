@@ -181,7 +181,8 @@ def attitude_angle(force: np.ndarray, eccentricity: np.ndarray) -> float:
 @dataclass(frozen=True)
 class _Grid:
     """A mesh with what every film solve on it reuses: the film thickness of the centred
-    journal, cos and sin at the faces and cell centres, and the matrix structure."""
+    journal and its derivatives in the journal position at the faces and cell centres,
+    the force weights and the matrix structure."""
 
     mesh: Mesh
     structure: "MatrixStructure"
@@ -191,8 +192,9 @@ class _Grid:
     dist_z: np.ndarray           # axial distances between centres, the last to the end
     h_face: np.ndarray
     h_cell: np.ndarray
-    trig_face: tuple[np.ndarray, np.ndarray]
-    trig_cell: tuple[np.ndarray, np.ndarray]
+    dH_face: np.ndarray          # (2, n_faces): dH/dX = -cos, dH/dY = -sin at the faces
+    dH_cell: np.ndarray          # (2, n_theta): the same at the cell centres
+    dH_across: np.ndarray        # (2, n_theta): the change of dH_face across each cell
     force_weights: np.ndarray    # (n, 2): the dimensionless force is force_weights.T @ P
 
     @classmethod
@@ -220,11 +222,12 @@ class _Grid:
         int_cos, int_sin = m.cell_trig
         weights = -np.stack([np.outer(int_cos, m.dzeta).ravel(),
                              np.outer(int_sin, m.dzeta).ravel()], axis=1)
+        dH_face = -np.stack([np.cos(m.face_theta), np.sin(m.face_theta)])
         return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
                    inner_faces, dir_faces, dir_cell, dist_z, h_face,
-                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0),
-                   (np.cos(m.face_theta), np.sin(m.face_theta)),
-                   (np.cos(m.theta), np.sin(m.theta)), weights)
+                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0), dH_face,
+                   -np.stack([np.cos(m.theta), np.sin(m.theta)]),
+                   dH_face[:, m.east] - dH_face[:, m.west], weights)
 
 
 class _Operator:
@@ -233,9 +236,9 @@ class _Operator:
     def __init__(self, problem: "ReynoldsProblem", grid: _Grid, e_x: float, e_y: float):
         m = grid.mesh
         self.grid, self.mesh = grid, m
-        # the journal displacement enters the film thickness as -e_x cos - e_y sin
-        Hf = grid.h_face - e_x * grid.trig_face[0] - e_y * grid.trig_face[1]
-        Hc = grid.h_cell - e_x * grid.trig_cell[0] - e_y * grid.trig_cell[1]
+        # the film thickness is linear in the journal position
+        Hf = grid.h_face + e_x * grid.dH_face[0] + e_y * grid.dH_face[1]
+        Hc = grid.h_cell + e_x * grid.dH_cell[0] + e_y * grid.dH_cell[1]
         if Hf.min() <= 0 or Hc.min() <= 0:
             raise InputError(f"the journal at eccentricity ({e_x:.4g}, {e_y:.4g}) touches "
                              f"the bore (smallest film thickness {min(Hf.min(), Hc.min()):.3g} "
@@ -726,13 +729,10 @@ class _State:
         P = self.P.reshape(m.n_theta, m.n_z)
         inner = grid.inner
         fl, fr = m.face_left[inner], m.face_right[inner]
-        # d/dX and d/dY of b - M P: dH/dX = -cos(theta), dH/dY = -sin(theta); axis 0 is
-        # the direction
-        dHf = -np.stack(grid.trig_face)
-        dHc = -np.stack(grid.trig_cell)
-        r = -pr.couette * (dHf[:, m.east] - dHf[:, m.west])[:, :, None] * m.dzeta
-        dgt = (op.da_f * dHf / m.face_distance)[:, :, None] * m.dzeta
-        dgz = (op.da_c * dHc * m.dtheta)[:, :, None] / grid.dist_z
+        # d/dX and d/dY of b - M P (axis 0 the direction)
+        r = -pr.couette * grid.dH_across[:, :, None] * m.dzeta
+        dgt = (op.da_f * grid.dH_face / m.face_distance)[:, :, None] * m.dzeta
+        dgz = (op.da_c * grid.dH_cell * m.dtheta)[:, :, None] / grid.dist_z
         dgt_inner, dgz_inner = dgt[:, inner], dgz[:, :, :-1]
         if boundary:
             ratio, ratio_z = self._boundary_ratios()
@@ -747,8 +747,6 @@ class _State:
         r[:, :, :-1] += dz_flux
         r[:, :, 1:] -= dz_flux
         r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
-        columns = [r[0].ravel(), r[1].ravel(), 2 * op._squeeze(1.0, 0.0).ravel(),
-                   2 * op._squeeze(0.0, 1.0).ravel()]
         solver = self.solver
         if boundary:
             extra = np.zeros((m.n_theta, m.n_z))
@@ -761,11 +759,12 @@ class _State:
             extra = extra.ravel() * ~self.cav
             if np.any(extra):
                 solver = op.system.factor(self.cav, extra)
+        # the squeeze right-hand sides of d/dX', d/dY' are 2 int cos, 2 int sin over each
+        # cell: -2 times the force weights
         adjoint = solver.solve(grid.force_weights)      # zero on the cavitated set
-        dF = adjoint.T @ np.column_stack(columns) * pr.force_scale
         c = pr.geometry.clearance
-        K = -dF[:, :2] / c
-        C = -dF[:, 2:] / (c * pr.omega_ref)
+        K = -(adjoint.T @ r.reshape(2, -1).T) * pr.force_scale / c
+        C = 2 * (adjoint.T @ grid.force_weights) * pr.force_scale / (c * pr.omega_ref)
         e = self.eccentricity
         if feed_follows and pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
             # the feed line turns with the journal: a tangential displacement turns the
@@ -945,9 +944,16 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
     def evaluate(pos, previous):
         active = previous.cavitated.ravel() if previous is not None else first_active
         sol = problem.solve(*pos, active=active)
+        if load_residual(sol.force, W) < tol:       # no step is taken from it
+            return sol, None
         return sol, sol.state.perturbation(boundary=False, feed_follows=True)[0]
 
     return newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
+
+
+def load_residual(force: np.ndarray, load: np.ndarray) -> float:
+    """|F + W| / |W| of a film force F under a load W [-]."""
+    return float(np.hypot(*(force + load)) / np.hypot(*load))
 
 
 def load_vector(load) -> np.ndarray:
@@ -970,7 +976,8 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     ----------
     evaluate : callable
         (position / c, previous solution or None) -> (solution with ``force``, K [N/m]);
-        may raise InputError or ConvergenceError for a position it cannot solve.
+        K may be None for a solution within ``tol`` of the load (no step is taken from
+        it); may raise InputError or ConvergenceError for a position it cannot solve.
     load : ndarray (2,)
         Load on the journal [N].
     start : ndarray (2,)
@@ -998,11 +1005,13 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     Wn = float(np.hypot(*W))
     c = geometry.clearance
     sol, K = evaluate(e, None)
+    res = load_residual(sol.force, W)
+    if res < tol:
+        return e, sol, 0, res
     # the film force is known to round-off of the film's scale |K c|: when no step lowers
     # a residual below that, the journal is at its equilibrium however small the load (a
     # near-centred journal carrying a tiny load)
     floor = 16 * np.finfo(float).eps * float(np.abs(K * c).max()) / Wn
-    res = float(np.hypot(*(sol.force + W)) / Wn)
     for it in range(1, max_iterations + 1):
         if res < tol:
             return e, sol, it - 1, res
@@ -1015,7 +1024,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
             trial = e + lam * step
             try:
                 new = evaluate(trial, sol)
-                new_res = float(np.hypot(*(new[0].force + W)) / Wn)
+                new_res = load_residual(new[0].force, W)
             except (InputError, ConvergenceError):
                 new, new_res = None, np.inf
             if new_res < res:
