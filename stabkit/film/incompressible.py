@@ -40,6 +40,7 @@ References
 from __future__ import annotations
 
 import functools
+import itertools
 import time
 from dataclasses import dataclass, field
 
@@ -203,8 +204,9 @@ class _Grid:
         # face film thickness: the mean of the two sides' lobes (they agree where lobes meet)
         lobe_l = np.where(fl >= 0, m.lobe[np.maximum(fl, 0)], m.lobe[np.maximum(fr, 0)])
         lobe_r = np.where(fr >= 0, m.lobe[np.maximum(fr, 0)], lobe_l)
-        h_face = 0.5 * (geometry.film_thickness(m.face_theta, lobe_l, 0.0, 0.0)
-                        + geometry.film_thickness(m.face_theta, lobe_r, 0.0, 0.0))
+        h_face = geometry.film_thickness(m.face_theta, lobe_l, 0.0, 0.0)
+        if not np.array_equal(lobe_l, lobe_r):
+            h_face = 0.5 * (h_face + geometry.film_thickness(m.face_theta, lobe_r, 0.0, 0.0))
         inner = (fl >= 0) & (fr >= 0)
         dir_faces = np.flatnonzero(~inner)
         dir_cell = np.where(fl[~inner] >= 0, fl[~inner], fr[~inner])
@@ -485,7 +487,7 @@ class MatrixStructure:
             ring[0::2] = np.arange((cells + 1) // 2)
             ring[1::2] = np.arange(cells - 1, (cells + 1) // 2 - 1, -1)
             order = (ring[:, None] * zigzag + np.arange(zigzag)).ravel()
-        ends = np.cumsum([0] + [r.size for r, _ in couplings])
+        ends = list(itertools.accumulate((r.size for r, _ in couplings), initial=0))
         groups = tuple(slice(a, b) for a, b in zip(ends[:-1], ends[1:]))
         rows = np.concatenate([r for r, _ in couplings])
         cols = np.concatenate([c for _, c in couplings])
@@ -539,7 +541,7 @@ class ReynoldsMatrix:
         place[keep] = np.arange(kept.size)
         both = keep[s.lo] & keep[s.hi]
         lo, hi = place[s.lo[both]], place[s.hi[both]]
-        u = int((hi - lo).max()) if lo.size else 0
+        u = s.bandwidth                 # dropping unknowns narrows the band, if anything
         diag = self.diagonal if extra is None else self.diagonal + extra
         ab = np.zeros((u + 1, kept.size), order="F")     # LAPACK lower band storage
         ab[0] = diag[kept]
