@@ -423,6 +423,12 @@ class ReynoldsProblem:
         ConvergenceError
             If the active-set iteration does not settle within ``max_iterations``.
         """
+        return self._state(e_x, e_y, v_x, v_y, active, feed_position).solution()
+
+    def _state(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
+               active: np.ndarray | None = None,
+               feed_position: tuple[float, float] | None = None) -> "_State":
+        """The solved film of :meth:`solve` before its post-processing."""
         t0 = time.perf_counter()
         for name, v in (("e_x", e_x), ("e_y", e_y), ("v_x", v_x), ("v_y", v_y)):
             if not np.isfinite(v):
@@ -433,8 +439,8 @@ class ReynoldsProblem:
         vel = (v_x / (c * self.omega_ref), v_y / (c * self.omega_ref))
         b = op.rhs(*vel)
         P, cav, solver, its, res = _active_set(op.system, b, active, self.max_iterations)
-        state = _State(self, op, P, cav, solver, b, np.array([e_x, e_y], dtype=float))
-        return state.solution(time.perf_counter() - t0, its, res)
+        return _State(self, op, P, cav, solver, b, np.array([e_x, e_y], dtype=float), its,
+                      res, time.perf_counter() - t0)
 
 
 @dataclass(frozen=True)
@@ -616,10 +622,18 @@ class _State:
     solver: _Solver
     b: np.ndarray
     eccentricity: np.ndarray
+    iterations: int
+    residual: float
+    elapsed: float
 
     @property
     def radius(self) -> float:
         return self.problem.radius
+
+    @functools.cached_property
+    def force(self) -> np.ndarray:
+        """Film force on the journal (F_x, F_y) [N]."""
+        return self._force(self.P) * self.problem.force_scale
 
     def _force(self, P: np.ndarray) -> np.ndarray:
         """Dimensionless force (-int P cos, -int P sin) over the half grid."""
@@ -628,10 +642,11 @@ class _State:
         int_cos, int_sin = m.cell_trig
         return -np.array([Pm @ int_cos, Pm @ int_sin])
 
-    def solution(self, elapsed: float, its: int, res: float) -> FilmSolution:
+    def solution(self) -> FilmSolution:
+        """The film's forces, friction, flows and pressures."""
         pr, g, m = self.problem, self.problem.geometry, self.op.mesh
         P = self.P.reshape(m.n_theta, m.n_z)
-        force = self._force(self.P) * pr.force_scale
+        force = self.force
         ps, R, c, mu = pr.pressure_scale, g.radius, g.clearance, pr.viscosity
         # friction on the journal: Couette mu U/h everywhere plus (h/2) dp/dx, i.e.
         # (c R p*/2) int H dP/dtheta, integrated by parts into -int P dH/dtheta plus [H P]
@@ -661,7 +676,8 @@ class _State:
         return FilmSolution(force, P * ps, m, self.eccentricity, float(torque),
                             float(torque / R), float(torque * pr.speed), inlet, side,
                             float(P.max() * ps), float(m.theta[i] % (2 * np.pi)),
-                            self.cav.reshape(m.n_theta, m.n_z), res, its, elapsed, self)
+                            self.cav.reshape(m.n_theta, m.n_z), self.residual,
+                            self.iterations, self.elapsed, self)
 
     def _boundary_ratios(self) -> tuple[np.ndarray, np.ndarray]:
         """delta / d on the circumferential faces (n_faces, n_z) and the axial faces
@@ -917,14 +933,14 @@ def equilibrium(problem: ReynoldsProblem, load, start=None, tol: float = 1e-10,
 def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
                  max_iterations: int) -> Equilibrium:
     W = load_vector(load)
-    e, sol, its, res = _equilibrium_position(problem, W, start, tol, max_iterations)
-    K, C = sol.state.perturbation()
-    return Equilibrium(e, W, sol, K, C, its, res)
+    e, state, its, res = _equilibrium_position(problem, W, start, tol, max_iterations)
+    K, C = state.perturbation()
+    return Equilibrium(e, W, state.solution(), K, C, its, res)
 
 
 def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: float,
                           max_iterations: int):
-    """(position, film solution, iterations, residual) of the equilibrium under W."""
+    """(position, solved film state, iterations, residual) of the equilibrium under W."""
     active = None
     if start is not None:
         e = np.asarray(start, dtype=float)
@@ -935,7 +951,7 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
                                  problem.n_theta // 4, max(problem.n_z // 2, 4),
                                  end_pressure=problem.end_pressure, density=problem.density)
         e, rough, _, _ = _equilibrium_position(coarse, W, None, 1e-6, 60)
-        active = _transfer(rough, problem.mesh(*e))
+        active = _transfer(rough.cav, rough.op.mesh, problem.mesh(*e))
     else:                     # half way to the bore, 45 degrees ahead of the load
         a = np.arctan2(W[1], W[0]) + np.pi / 4
         u = np.array([np.cos(a), np.sin(a)])
@@ -944,11 +960,11 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
     first_active = active
 
     def evaluate(pos, previous):
-        active = previous.cavitated.ravel() if previous is not None else first_active
-        sol = problem.solve(*pos, active=active)
-        if load_residual(sol.force, W) < tol:       # no step is taken from it
-            return sol, None
-        return sol, sol.state.perturbation(boundary=False, feed_follows=True)[0]
+        active = previous.cav if previous is not None else first_active
+        state = problem._state(*pos, active=active)
+        if load_residual(state.force, W) < tol:     # no step is taken from it
+            return state, None
+        return state, state.perturbation(boundary=False, feed_follows=True)[0]
 
     return newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
 
@@ -1064,13 +1080,12 @@ def _no_equilibrium(force: np.ndarray, load: np.ndarray, eps: float, wall: float
         residual, iterations, position)
 
 
-def _transfer(solution: FilmSolution, mesh: Mesh) -> np.ndarray:
-    """The cavitated set of a solution carried over to another grid (nearest cell)."""
-    src = solution.mesh
+def _transfer(cavitated: np.ndarray, src: Mesh, mesh: Mesh) -> np.ndarray:
+    """A cavitated set on the grid src carried over to another grid (nearest cell)."""
     dt = np.abs((mesh.theta[:, None] - src.theta[None, :] + np.pi) % (2 * np.pi) - np.pi)
     it = np.argmin(dt, axis=1)
     iz = np.argmin(np.abs(mesh.zeta[:, None] - src.zeta[None, :]), axis=1)
-    return solution.cavitated[np.ix_(it, iz)].ravel()
+    return cavitated.reshape(src.n_theta, src.n_z)[np.ix_(it, iz)].ravel()
 
 
 def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
