@@ -20,8 +20,9 @@ between the sets by the sign of P and w; it stops when the sets repeat).
 
 Dynamic coefficients come from the first-order perturbation of the discrete equations about
 the static solution on its pressurised set (the cavitation boundary's first-order motion
-contributes nothing, since P = dP/dn = 0 there): the factorised operator of the last
-active-set step with four right-hand sides, for d/dX, d/dY, d/dX', d/dY'. The bore stays
+contributes nothing, since P = dP/dn = 0 there): four right-hand sides, for d/dX, d/dY,
+d/dX', d/dY', on the factorised operator of the last active-set step, taken in adjoint form
+(two solves, one per force component). The bore stays
 where it is while the journal is perturbed (handbook eqs. 29-31): the feed line of a bore fed
 at its largest film stays at the angle of the static solution's largest film.
 
@@ -725,7 +726,7 @@ class _State:
 
     def perturbation(self, boundary: bool = True, feed_follows: bool = False
                      ) -> tuple[np.ndarray, np.ndarray]:
-        """Stiffness K [N/m] and damping C [N s/m] from four right-hand sides.
+        """Stiffness K [N/m] and damping C [N s/m] of the linear perturbation.
 
         The derivatives of the force dF = w^T M^-1 r (w the force weights, r the four
         right-hand sides for d/dX, d/dY, d/dX', d/dY') are taken in the adjoint form
