@@ -20,8 +20,9 @@ between the sets by the sign of P and w; it stops when the sets repeat).
 
 Dynamic coefficients come from the first-order perturbation of the discrete equations about
 the static solution on its pressurised set (the cavitation boundary's first-order motion
-contributes nothing, since P = dP/dn = 0 there): the factorised operator of the last
-active-set step with four right-hand sides, for d/dX, d/dY, d/dX', d/dY'. The bore stays
+contributes nothing, since P = dP/dn = 0 there): four right-hand sides, for d/dX, d/dY,
+d/dX', d/dY', on the factorised operator of the last active-set step, taken in adjoint form
+(two solves, one per force component). The bore stays
 where it is while the journal is perturbed (handbook eqs. 29-31): the feed line of a bore fed
 at its largest film stays at the angle of the static solution's largest film.
 
@@ -40,6 +41,7 @@ References
 from __future__ import annotations
 
 import functools
+import itertools
 import time
 from dataclasses import dataclass, field
 
@@ -52,7 +54,7 @@ from .flow_regime import turbulence_factors
 from .geometry import BearingGeometry
 from .mesh import Mesh, build_mesh
 
-__all__ = ["BandedReynoldsMatrix", "CyclicReynoldsMatrix", "FilmSolution", "ReynoldsProblem",
+__all__ = ["FilmSolution", "MatrixStructure", "ReynoldsMatrix", "ReynoldsProblem",
            "contact_radius", "minimum_film_thickness", "solve_film"]
 
 
@@ -178,20 +180,68 @@ def attitude_angle(force: np.ndarray, eccentricity: np.ndarray) -> float:
     return float((ecc_dir - load_dir + np.pi) % (2 * np.pi) - np.pi)
 
 
-class _Operator:
-    """Assembled discrete Reynolds operator for one journal position."""
+@dataclass(frozen=True)
+class _Grid:
+    """A mesh with what every film solve on it reuses: the film thickness of the centred
+    journal and its derivatives in the journal position at the faces and cell centres,
+    the force weights and the matrix structure."""
 
-    def __init__(self, problem: "ReynoldsProblem", mesh: Mesh, e_x: float, e_y: float):
-        g, m = problem.geometry, mesh
-        self.mesh = m
-        nz = m.n_z
+    mesh: Mesh
+    structure: "MatrixStructure"
+    inner: np.ndarray            # faces between two cells
+    dir_faces: np.ndarray        # faces to a fixed pressure
+    dir_cell: np.ndarray         # the cell of each of those
+    dist_z: np.ndarray           # axial distances between centres, the last to the end
+    h_face: np.ndarray
+    h_cell: np.ndarray
+    dH_face: np.ndarray          # (2, n_faces): dH/dX = -cos, dH/dY = -sin at the faces
+    dH_cell: np.ndarray          # (2, n_theta): the same at the cell centres
+    dH_across: np.ndarray        # (2, n_theta): the change of dH_face across each cell
+    force_weights: np.ndarray    # (n, 2): the dimensionless force is force_weights.T @ P
+
+    @classmethod
+    def build(cls, geometry: BearingGeometry, m: Mesh) -> "_Grid":
         fl, fr = m.face_left, m.face_right
         # face film thickness: the mean of the two sides' lobes (they agree where lobes meet)
         lobe_l = np.where(fl >= 0, m.lobe[np.maximum(fl, 0)], m.lobe[np.maximum(fr, 0)])
         lobe_r = np.where(fr >= 0, m.lobe[np.maximum(fr, 0)], lobe_l)
-        Hf = 0.5 * (g.film_thickness(m.face_theta, lobe_l, e_x, e_y)
-                    + g.film_thickness(m.face_theta, lobe_r, e_x, e_y))
-        Hc = g.film_thickness(m.theta, m.lobe, e_x, e_y)
+        h_face = geometry.film_thickness(m.face_theta, lobe_l, 0.0, 0.0)
+        if not np.array_equal(lobe_l, lobe_r):
+            h_face = 0.5 * (h_face + geometry.film_thickness(m.face_theta, lobe_r, 0.0, 0.0))
+        inner = (fl >= 0) & (fr >= 0)
+        dir_faces = np.flatnonzero(~inner)
+        dir_cell = np.where(fl[~inner] >= 0, fl[~inner], fr[~inner])
+        nz = m.n_z
+        dist_z = np.empty(nz)
+        dist_z[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
+        dist_z[-1] = 0.5 * m.dzeta[-1]
+        # off-diagonal entries in the theta-major numbering: axial neighbours, then the
+        # two cells of each inner theta face
+        cell = np.arange(m.size).reshape(m.n_theta, nz)
+        inner_faces = np.flatnonzero(inner)
+        couplings = [(cell[:, :-1].ravel(), cell[:, 1:].ravel()),
+                     (cell[fl[inner_faces]].ravel(), cell[fr[inner_faces]].ravel())]
+        wraps = bool(np.any(fr[inner_faces] != fl[inner_faces] + 1))
+        int_cos, int_sin = m.cell_trig
+        weights = -np.stack([np.outer(int_cos, m.dzeta).ravel(),
+                             np.outer(int_sin, m.dzeta).ravel()], axis=1)
+        dH_face = -np.stack([np.cos(m.face_theta), np.sin(m.face_theta)])
+        return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
+                   inner_faces, dir_faces, dir_cell, dist_z, h_face,
+                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0), dH_face,
+                   -np.stack([np.cos(m.theta), np.sin(m.theta)]),
+                   dH_face[:, m.east] - dH_face[:, m.west], weights)
+
+
+class _Operator:
+    """Assembled discrete Reynolds operator for one journal position."""
+
+    def __init__(self, problem: "ReynoldsProblem", grid: _Grid, e_x: float, e_y: float):
+        m = grid.mesh
+        self.grid, self.mesh = grid, m
+        # the film thickness is linear in the journal position
+        Hf = grid.h_face + e_x * grid.dH_face[0] + e_y * grid.dH_face[1]
+        Hc = grid.h_cell + e_x * grid.dH_cell[0] + e_y * grid.dH_cell[1]
         if Hf.min() <= 0 or Hc.min() <= 0:
             raise InputError(f"the journal at eccentricity ({e_x:.4g}, {e_y:.4g}) touches "
                              f"the bore (smallest film thickness {min(Hf.min(), Hc.min()):.3g} "
@@ -204,34 +254,20 @@ class _Operator:
         # conductances: theta faces (n_faces, n_z), zeta faces (n_theta, n_z), the last one
         # to the bearing end
         self.g_t = (self.a_f / m.face_distance)[:, None] * dz[None, :]
-        dist_z = np.empty(nz)
-        dist_z[:-1] = 0.5 * (dz[:-1] + dz[1:])
-        dist_z[-1] = 0.5 * dz[-1]
-        self.g_z = (self.a_c * dth)[:, None] / dist_z[None, :]
-        diag = np.zeros((m.n_theta, nz))
-        inner = (fl >= 0) & (fr >= 0)
+        self.g_z = (self.a_c * dth)[:, None] / grid.dist_z[None, :]
+        fl, fr, inner = m.face_left, m.face_right, grid.inner
+        diag = np.zeros((m.n_theta, m.n_z))
         gi = self.g_t[inner]
         diag[fl[inner]] += gi           # a cell has one east and one west face, so the
         diag[fr[inner]] += gi           # indices over the inner faces are unique
-        self.dir_faces = np.flatnonzero(~inner)
-        dir_cell = np.where(fl[~inner] >= 0, fl[~inner], fr[~inner])
-        self.dir_cell = dir_cell
-        np.add.at(diag, dir_cell, self.g_t[~inner])
+        self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
+        np.add.at(diag, self.dir_cell, self.g_t[self.dir_faces])
         gz = self.g_z
         diag[:, :-1] += gz[:, :-1]
         diag[:, 1:] += gz[:, :-1]
         diag[:, -1] += gz[:, -1]
-        # upper diagonals in the theta-major numbering: offset 1 couples (i, j) and
-        # (i, j + 1), offset n_z couples (i, j) and (i + 1, j)
-        axial = np.zeros((m.n_theta, nz))
-        axial[:, :-1] = -gz[:, :-1]
-        circ = np.zeros((m.n_theta - 1, nz))
-        step = inner & (fr == fl + 1)
-        circ[fl[step]] = -self.g_t[step]
-        wrap = inner & (fr != fl + 1)
-        offsets = {1: axial.ravel()[:-1], nz: circ.ravel()}
-        extra = [(fl[wrap], fr[wrap], self.g_t[wrap])] if wrap.any() else []
-        self.system = _system(diag.ravel(), offsets, extra, nz)
+        values = np.concatenate([-gz[:, :-1].ravel(), -gi.ravel()])
+        self.system = ReynoldsMatrix(grid.structure, diag.ravel(), values)
         self.couette = problem.couette
         self.P_fixed = m.face_pressure / problem.pressure_scale
         self.P_end = problem.end_pressure / problem.pressure_scale
@@ -286,7 +322,7 @@ class ReynoldsProblem:
     end_pressure: float = 0.0
     max_iterations: int = 200
     density: float | None = None
-    _mesh: Mesh | None = field(default=None, repr=False)
+    _grid_cache: _Grid | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.viscosity) and self.viscosity > 0):
@@ -348,12 +384,16 @@ class ReynoldsProblem:
     def mesh(self, e_x: float, e_y: float) -> Mesh:
         """The grid with the feed line of a bore fed at its largest film placed at the
         largest film of the journal at (e_x, e_y) / c (built once for any other bore)."""
-        if self.geometry.feed_at_max_film or self._mesh is None:
-            m = build_mesh(self.geometry, self.n_theta, self.n_z, e_x, e_y)
+        return self._grid(e_x, e_y).mesh
+
+    def _grid(self, e_x: float, e_y: float) -> _Grid:
+        if self.geometry.feed_at_max_film or self._grid_cache is None:
+            grid = _Grid.build(self.geometry, build_mesh(self.geometry, self.n_theta,
+                                                         self.n_z, e_x, e_y))
             if not self.geometry.feed_at_max_film:
-                self._mesh = m
-            return m
-        return self._mesh
+                self._grid_cache = grid
+            return grid
+        return self._grid_cache
 
     def solve(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
               active: np.ndarray | None = None,
@@ -384,180 +424,192 @@ class ReynoldsProblem:
         ConvergenceError
             If the active-set iteration does not settle within ``max_iterations``.
         """
+        return self._state(e_x, e_y, v_x, v_y, active, feed_position).solution()
+
+    def _state(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
+               active: np.ndarray | None = None,
+               feed_position: tuple[float, float] | None = None) -> "_State":
+        """The solved film of :meth:`solve` before its post-processing."""
         t0 = time.perf_counter()
         for name, v in (("e_x", e_x), ("e_y", e_y), ("v_x", v_x), ("v_y", v_y)):
             if not np.isfinite(v):
                 raise InputError(f"journal {name} must be finite, got {v}.")
-        mesh = self.mesh(*((e_x, e_y) if feed_position is None else feed_position))
-        op = _Operator(self, mesh, e_x, e_y)
+        grid = self._grid(*((e_x, e_y) if feed_position is None else feed_position))
+        op = _Operator(self, grid, e_x, e_y)
         c = self.geometry.clearance
         vel = (v_x / (c * self.omega_ref), v_y / (c * self.omega_ref))
         b = op.rhs(*vel)
         P, cav, solver, its, res = _active_set(op.system, b, active, self.max_iterations)
-        state = _State(self, op, P, cav, solver, b, np.array([e_x, e_y], dtype=float))
-        return state.solution(time.perf_counter() - t0, its, res)
+        return _State(self, op, P, cav, solver, b, np.array([e_x, e_y], dtype=float), its,
+                      res, time.perf_counter() - t0)
 
 
-class BandedReynoldsMatrix:
-    """Symmetric positive-definite Reynolds matrix in banded (upper) storage.
+@dataclass(frozen=True)
+class MatrixStructure:
+    """Where the off-diagonal entries of a symmetric Reynolds matrix are, and the order of
+    its unknowns in which it is banded.
 
     In the theta-major numbering the matrix is banded with bandwidth n_z unless the film
-    wraps all the way round; a banded Cholesky factorisation on one BLAS thread is then far
-    cheaper than a general sparse LU (for matrices this small, threading costs twenty times
-    the work).
+    wraps all the way round. A film that wraps round the bore is numbered in a zig-zag
+    order of its theta cells, 0, N-1, 1, N-2, 2, ..., which puts every cell within two
+    places of its neighbours round the ring, the seam included, so that the matrix is
+    banded with bandwidth 2 n_z in that order (the reverse Cuthill-McKee order of a ring has
+    the same bandwidth). Banded Cholesky on one BLAS thread is then far cheaper than a
+    general sparse LU (for matrices this small, threading costs twenty times the work).
+
+    Attributes
+    ----------
+    rows, cols : ndarray of int
+        The two unknowns of each off-diagonal entry (one entry per pair).
+    groups : tuple of slice
+        Parts of rows and cols in which no unknown appears twice in either.
+    order : ndarray of int
+        Unknown of each place in the banded order (new -> old).
+    lo, hi : ndarray of int
+        Places of each entry's two unknowns in that order, lo < hi.
+    bandwidth : int
+        Largest hi - lo.
     """
 
-    def __init__(self, diag: np.ndarray, offsets: dict[int, np.ndarray]):
-        self.diagonal = diag
-        self.offsets = offsets
-        self.u = max(offsets)
-        self.ab = np.zeros((self.u + 1, diag.size))
-        self.ab[self.u] = diag
-        for d, v in offsets.items():
-            self.ab[self.u - d, d:] = v
+    rows: np.ndarray
+    cols: np.ndarray
+    groups: tuple[slice, ...]
+    order: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    bandwidth: int
+
+    @classmethod
+    def ordered(cls, couplings: list[tuple[np.ndarray, np.ndarray]], n: int,
+                zigzag: int | None = None) -> "MatrixStructure":
+        """The structure of n unknowns with off-diagonal entries at the pairs (rows, cols)
+        of each coupling (no unknown twice among the rows of one, nor among its columns),
+        in the theta-major order, or in the zig-zag order of theta cells of ``zigzag``
+        axial unknowns each."""
+        if zigzag is None:
+            order = np.arange(n)
+        else:
+            cells = n // zigzag
+            ring = np.empty(cells, dtype=int)
+            ring[0::2] = np.arange((cells + 1) // 2)
+            ring[1::2] = np.arange(cells - 1, (cells + 1) // 2 - 1, -1)
+            order = (ring[:, None] * zigzag + np.arange(zigzag)).ravel()
+        ends = list(itertools.accumulate((r.size for r, _ in couplings), initial=0))
+        groups = tuple(slice(a, b) for a, b in zip(ends[:-1], ends[1:]))
+        rows = np.concatenate([r for r, _ in couplings])
+        cols = np.concatenate([c for _, c in couplings])
+        place = np.empty(n, dtype=int)
+        place[order] = np.arange(n)
+        i, j = place[rows], place[cols]
+        lo, hi = np.minimum(i, j), np.maximum(i, j)
+        return cls(rows, cols, groups, order, lo, hi, int((hi - lo).max()) if lo.size else 0)
+
+
+class ReynoldsMatrix:
+    """Symmetric positive-definite Reynolds matrix: its diagonal and off-diagonal values on
+    a :class:`MatrixStructure`.
+
+    A factorisation on a cavitated set factors only the pressurised rows and columns, in
+    the structure's order (which keeps them banded, with at most the same bandwidth): the
+    cavitated unknowns are zero and drop out.
+
+    Parameters
+    ----------
+    structure : MatrixStructure
+    diagonal : ndarray (n,)
+    values : ndarray
+        Off-diagonal values at (structure.rows, structure.cols).
+    """
+
+    def __init__(self, structure: MatrixStructure, diagonal: np.ndarray, values: np.ndarray):
+        self.structure = structure
+        self.diagonal = diagonal
+        self.values = values
 
     def matvec(self, x: np.ndarray) -> np.ndarray:
+        """M x."""
+        s = self.structure
         y = self.diagonal * x
-        for d, v in self.offsets.items():
-            y[:-d] += v * x[d:]
-            y[d:] += v * x[:-d]
+        for part in s.groups:
+            rows, cols, v = s.rows[part], s.cols[part], self.values[part]
+            y[rows] += v * x[cols]
+            y[cols] += v * x[rows]
         return y
 
     def factor(self, cav: np.ndarray, extra: np.ndarray | None = None) -> "_Solver":
         """Factor of the rows and columns not in ``cav`` (the others held at zero), with an
         optional addition to the diagonal."""
-        A = self.ab.copy()
-        if extra is not None:
-            A[self.u] += extra
-        if cav.any():
-            for d in self.offsets:
-                A[self.u - d, d:][cav[:-d]] = 0.0
-                A[self.u - d, d:][cav[d:]] = 0.0
-            A[self.u, cav] = 1.0
+        s = self.structure
+        keep = ~cav[s.order]
+        kept = s.order[keep]
+        if not kept.size:
+            return _Solver(kept, np.zeros((1, 0)))
+        place = np.zeros(keep.size, dtype=int)
+        place[keep] = np.arange(kept.size)
+        both = keep[s.lo] & keep[s.hi]
+        lo, hi = place[s.lo[both]], place[s.hi[both]]
+        u = s.bandwidth                 # dropping unknowns narrows the band, if anything
+        diag = self.diagonal if extra is None else self.diagonal + extra
+        ab = np.zeros((u + 1, kept.size), order="F")     # LAPACK lower band storage
+        ab[0] = diag[kept]
+        ab[hi - lo, lo] = self.values[both]
         with one_blas_thread():
-            cho = sla.cholesky_banded(A, check_finite=False)
-        return _Solver(cav, cho=cho)
+            cho, info = _DPBTRF(ab, lower=1)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"Reynolds matrix not positive definite "
+                                        f"(LAPACK dpbtrf info {info}).")
+        return _Solver(kept, cho)
 
 
-class CyclicReynoldsMatrix(BandedReynoldsMatrix):
-    """A film that wraps round the bore, as a banded matrix in a zig-zag order.
-
-    Numbering the theta cells 0, N-1, 1, N-2, 2, ... puts every cell within two places of
-    its neighbours round the ring, the seam included, so that the matrix (theta-major, n_z
-    axial cells per theta cell) is banded with bandwidth 2 n_z in that order, and a banded
-    Cholesky factorisation replaces a general sparse LU (the reverse Cuthill-McKee order of
-    a ring has the same bandwidth).
-    """
-
-    def __init__(self, diag: np.ndarray, offsets: dict[int, np.ndarray], extra, nz: int):
-        n = diag.size
-        cells = n // nz
-        ring = np.empty(cells, dtype=int)
-        ring[0::2] = np.arange((cells + 1) // 2)
-        ring[1::2] = np.arange(cells - 1, (cells + 1) // 2 - 1, -1)
-        place = np.empty(cells, dtype=int)
-        place[ring] = np.arange(cells)
-        self.order = (ring[:, None] * nz + np.arange(nz)).ravel()   # new -> old
-        where = (place[:, None] * nz + np.arange(nz)).ravel()       # old -> new
-        rows, cols, vals = [], [], []
-        for d, v in offsets.items():
-            k = np.arange(n - d)
-            rows.append(k)
-            cols.append(k + d)
-            vals.append(v)
-        # the seam: (theta cell a, theta cell b, conductances per axial cell)
-        self.seam = [((a[:, None] * nz + np.arange(nz)).ravel(),
-                      (b[:, None] * nz + np.arange(nz)).ravel(), -g.ravel())
-                     for a, b, g in extra]
-        for a, b, v in self.seam:
-            rows.append(a)
-            cols.append(b)
-            vals.append(v)
-        vals = np.concatenate(vals)
-        nonzero = vals != 0.0        # the axial offset is 0 between theta cells
-        i = where[np.concatenate(rows)[nonzero]]
-        j = where[np.concatenate(cols)[nonzero]]
-        lo, hi = np.minimum(i, j), np.maximum(i, j)
-        self.u = int((hi - lo).max())
-        self.ab = np.zeros((self.u + 1, n))
-        self.ab[self.u, where] = diag
-        np.add.at(self.ab, (self.u + lo - hi, hi), vals[nonzero])
-        self.diagonal = diag
-        self.offsets = offsets
-
-    def matvec(self, x: np.ndarray) -> np.ndarray:
-        y = BandedReynoldsMatrix.matvec(self, x)
-        for a, b, v in self.seam:
-            y[a] += v * x[b]
-            y[b] += v * x[a]
-        return y
-
-    def factor(self, cav: np.ndarray, extra: np.ndarray | None = None) -> "_Solver":
-        c = cav[self.order]
-        A = self.ab.copy()
-        if extra is not None:
-            A[self.u] += extra[self.order]
-        if c.any():
-            # row r of the storage holds A[j - u + r, j]: cavitated row or column -> 0
-            rows = np.lib.stride_tricks.sliding_window_view(
-                np.concatenate([np.zeros(self.u, bool), c]), c.size)[:self.u]
-            A[:self.u][rows | c[None, :]] = 0.0
-            A[self.u, c] = 1.0
-        with one_blas_thread():
-            cho = sla.cholesky_banded(A, check_finite=False)
-        return _Solver(cav, cho=cho, order=self.order)
-
-
-def _system(diag, offsets, extra, nz):
-    return CyclicReynoldsMatrix(diag, offsets, extra, nz) if extra else BandedReynoldsMatrix(diag, offsets)
+_DPBTRF, _DPBTRS = sla.get_lapack_funcs(("pbtrf", "pbtrs"), dtype=float)
 
 
 @dataclass
 class _Solver:
-    """Solves with a banded Cholesky factor (in the zig-zag order of a :class:`CyclicReynoldsMatrix`
-    film when ``order`` is given); the cavitated unknowns stay zero."""
+    """Solves with the banded Cholesky factor of the pressurised unknowns ``kept`` (in the
+    factor's order); the cavitated unknowns stay zero."""
 
-    cav: np.ndarray
+    kept: np.ndarray
     cho: np.ndarray
-    order: np.ndarray | None = None
 
     def solve(self, b: np.ndarray) -> np.ndarray:
-        rhs = b.copy()
-        rhs[self.cav] = 0.0
-        if self.order is None:
+        x = np.zeros(b.shape)
+        if self.kept.size:
+            rhs = b[self.kept] if b.ndim == 1 else b.T[:, self.kept].T    # Fortran order
             with one_blas_thread():
-                return sla.cho_solve_banded((self.cho, False), rhs, check_finite=False)
-        x = np.empty_like(rhs)
-        with one_blas_thread():
-            x[self.order] = sla.cho_solve_banded((self.cho, False), rhs[self.order],
-                                                 check_finite=False)
+                y, _ = _DPBTRS(self.cho, rhs, lower=1)
+            x[self.kept] = y
         return x
 
 
-def _active_set(system: BandedReynoldsMatrix, b: np.ndarray, active: np.ndarray | None,
+def _active_set(system: ReynoldsMatrix, b: np.ndarray, active: np.ndarray | None,
                 max_iterations: int):
     """Primal-dual active-set solution of P >= 0, M P - b >= 0, P (M P - b) = 0."""
     n = b.size
     cav = np.zeros(n, bool) if active is None or active.size != n else active.copy()
     diag = system.diagonal
     history = set()
-    P = np.zeros(n)
-    res = np.inf
+    P = w = np.zeros(n)
     for it in range(1, max_iterations + 1):
         solver = system.factor(cav)
         P = solver.solve(b)
         w = system.matvec(P) - b
         new = (w - diag * P) > 0        # cavitated: multiplier wins over pressure
-        scale = max(np.abs(P).max(), 1e-300)
-        res = float(np.abs(np.minimum(P, w / diag)).max() / scale)
         if np.array_equal(new, cav):
-            return P, cav, solver, it, res
+            return P, cav, solver, it, _complementarity(P, w, diag)
         key = new.tobytes()
         if key in history:
             break
         history.add(key)
         cav = new
-    raise ConvergenceError("Swift-Stieber active-set iteration did not settle", res, it, P)
+    raise ConvergenceError("Swift-Stieber active-set iteration did not settle",
+                           _complementarity(P, w, diag), it, P)
+
+
+def _complementarity(P: np.ndarray, w: np.ndarray, diag: np.ndarray) -> float:
+    """max|min(P, w / diag)| relative to max|P| [-]."""
+    scale = max(np.abs(P).max(), 1e-300)
+    return float(np.abs(np.minimum(P, w / diag)).max() / scale)
 
 
 @dataclass
@@ -571,10 +623,18 @@ class _State:
     solver: _Solver
     b: np.ndarray
     eccentricity: np.ndarray
+    iterations: int
+    residual: float
+    elapsed: float
 
     @property
     def radius(self) -> float:
         return self.problem.radius
+
+    @functools.cached_property
+    def force(self) -> np.ndarray:
+        """Film force on the journal (F_x, F_y) [N]."""
+        return self._force(self.P) * self.problem.force_scale
 
     def _force(self, P: np.ndarray) -> np.ndarray:
         """Dimensionless force (-int P cos, -int P sin) over the half grid."""
@@ -583,10 +643,11 @@ class _State:
         int_cos, int_sin = m.cell_trig
         return -np.array([Pm @ int_cos, Pm @ int_sin])
 
-    def solution(self, elapsed: float, its: int, res: float) -> FilmSolution:
+    def solution(self) -> FilmSolution:
+        """The film's forces, friction, flows and pressures."""
         pr, g, m = self.problem, self.problem.geometry, self.op.mesh
         P = self.P.reshape(m.n_theta, m.n_z)
-        force = self._force(self.P) * pr.force_scale
+        force = self.force
         ps, R, c, mu = pr.pressure_scale, g.radius, g.clearance, pr.viscosity
         # friction on the journal: Couette mu U/h everywhere plus (h/2) dp/dx, i.e.
         # (c R p*/2) int H dP/dtheta, integrated by parts into -int P dH/dtheta plus [H P]
@@ -616,7 +677,8 @@ class _State:
         return FilmSolution(force, P * ps, m, self.eccentricity, float(torque),
                             float(torque / R), float(torque * pr.speed), inlet, side,
                             float(P.max() * ps), float(m.theta[i] % (2 * np.pi)),
-                            self.cav.reshape(m.n_theta, m.n_z), res, its, elapsed, self)
+                            self.cav.reshape(m.n_theta, m.n_z), self.residual,
+                            self.iterations, self.elapsed, self)
 
     def _boundary_ratios(self) -> tuple[np.ndarray, np.ndarray]:
         """delta / d on the circumferential faces (n_faces, n_z) and the axial faces
@@ -664,7 +726,11 @@ class _State:
 
     def perturbation(self, boundary: bool = True, feed_follows: bool = False
                      ) -> tuple[np.ndarray, np.ndarray]:
-        """Stiffness K [N/m] and damping C [N s/m] from four right-hand sides.
+        """Stiffness K [N/m] and damping C [N s/m] of the linear perturbation.
+
+        The derivatives of the force dF = w^T M^-1 r (w the force weights, r the four
+        right-hand sides for d/dX, d/dY, d/dX', d/dY') are taken in the adjoint form
+        (M^-1 w)^T r: two solves, for the two force components, instead of four.
 
         ``boundary=False`` skips the sub-cell placement of the film boundary: the exact
         derivative of the discrete force on the current cavitated set, which is what
@@ -678,54 +744,46 @@ class _State:
         force of :meth:`ReynoldsProblem.solve` with its default feed line, which Newton's
         method for the static equilibrium wants. It changes no other bore.
         """
-        op, m, pr = self.op, self.op.mesh, self.problem
-        rhs = np.zeros((m.size, 4))
+        op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
         P = self.P.reshape(m.n_theta, m.n_z)
+        inner = grid.inner
+        fl, fr = m.face_left[inner], m.face_right[inner]
+        # d/dX and d/dY of b - M P (axis 0 the direction)
+        r = -pr.couette * grid.dH_across[:, :, None] * m.dzeta
+        dgt = (op.da_f * grid.dH_face / m.face_distance)[:, :, None] * m.dzeta
+        dgz = (op.da_c * grid.dH_cell * m.dtheta)[:, :, None] / grid.dist_z
+        dgt_inner, dgz_inner = dgt[:, inner], dgz[:, :, :-1]
         if boundary:
             ratio, ratio_z = self._boundary_ratios()
-        else:
-            ratio = np.ones((m.face_left.size, m.n_z))
-            ratio_z = np.ones((m.n_theta, m.n_z - 1))
-        fl, fr = m.face_left, m.face_right
-        inner = (fl >= 0) & (fr >= 0)
-        dist_z = np.empty(m.n_z)
-        dist_z[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
-        dist_z[-1] = 0.5 * m.dzeta[-1]
-        # d/dX and d/dY of b - M P: dH/dX = -cos(theta), dH/dY = -sin(theta)
-        for col, trig in ((0, np.cos), (1, np.sin)):
-            dHf = -trig(m.face_theta)
-            dHc = -trig(m.theta)
-            r = -pr.couette * (dHf[m.east] - dHf[m.west])[:, None] * m.dzeta[None, :]
-            dgt = (op.da_f * dHf / m.face_distance)[:, None] * m.dzeta[None, :]
-            # flux change through inner faces: dg (P_right - P_left) into left, out of right
-            dflux = (dgt * ratio)[inner] * (P[fr[inner]] - P[fl[inner]])
-            r[fl[inner]] += dflux
-            r[fr[inner]] -= dflux
-            dcell = op.dir_cell
-            Pd = op.P_fixed[op.dir_faces][:, None]
-            np.add.at(r, dcell, dgt[op.dir_faces] * (Pd - P[dcell]))
-            dgz = (op.da_c * dHc * m.dtheta)[:, None] / dist_z[None, :]
-            dz_flux = dgz[:, :-1] * ratio_z * (P[:, 1:] - P[:, :-1])
-            r[:, :-1] += dz_flux
-            r[:, 1:] -= dz_flux
-            r[:, -1] += dgz[:, -1] * (op.P_end - P[:, -1])
-            rhs[:, col] = r.ravel()
-        rhs[:, 2] = 2 * op._squeeze(1.0, 0.0).ravel()
-        rhs[:, 3] = 2 * op._squeeze(0.0, 1.0).ravel()
-        extra = np.zeros((m.n_theta, m.n_z))
-        g_extra = op.g_t * (ratio - 1.0)
-        extra[fl[inner]] += g_extra[inner]
-        extra[fr[inner]] += g_extra[inner]
-        gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
-        extra[:, :-1] += gz_extra
-        extra[:, 1:] += gz_extra
-        extra = extra.ravel() * ~self.cav
-        solver = op.system.factor(self.cav, extra) if np.any(extra) else self.solver
-        sol = solver.solve(rhs)
-        dF = np.column_stack([self._force(sol[:, k]) for k in range(4)]) * pr.force_scale
+            dgt_inner, dgz_inner = dgt_inner * ratio[inner], dgz_inner * ratio_z
+        # flux change through inner faces: dg (P_right - P_left) into left, out of right
+        dflux = dgt_inner * (P[fr] - P[fl])
+        r[:, fl] += dflux
+        r[:, fr] -= dflux
+        Pd = op.P_fixed[op.dir_faces][:, None]
+        np.add.at(r, (slice(None), op.dir_cell), dgt[:, op.dir_faces] * (Pd - P[op.dir_cell]))
+        dz_flux = dgz_inner * (P[:, 1:] - P[:, :-1])
+        r[:, :, :-1] += dz_flux
+        r[:, :, 1:] -= dz_flux
+        r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
+        solver = self.solver
+        if boundary:
+            extra = np.zeros((m.n_theta, m.n_z))
+            g_extra = op.g_t[inner] * (ratio[inner] - 1.0)
+            extra[fl] += g_extra
+            extra[fr] += g_extra
+            gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
+            extra[:, :-1] += gz_extra
+            extra[:, 1:] += gz_extra
+            extra = extra.ravel() * ~self.cav
+            if np.any(extra):
+                solver = op.system.factor(self.cav, extra)
+        # the squeeze right-hand sides of d/dX', d/dY' are 2 int cos, 2 int sin over each
+        # cell: -2 times the force weights
+        adjoint = solver.solve(grid.force_weights)      # zero on the cavitated set
         c = pr.geometry.clearance
-        K = -dF[:, :2] / c
-        C = -dF[:, 2:] / (c * pr.omega_ref)
+        K = -(adjoint.T @ r.reshape(2, -1).T) * pr.force_scale / c
+        C = 2 * (adjoint.T @ grid.force_weights) * pr.force_scale / (c * pr.omega_ref)
         e = self.eccentricity
         if feed_follows and pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
             # the feed line turns with the journal: a tangential displacement turns the
@@ -749,12 +807,16 @@ def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndar
     value means there is none); spacing: distance between those two; delta: distance to the
     cavitated cell; rows: where the boundary lies.
     """
+    out = np.ones(rows.shape)
+    near, far, spacing, delta = (np.broadcast_to(x, rows.shape)[rows]
+                                 for x in (near, far, spacing, delta))
     with np.errstate(divide="ignore", invalid="ignore"):
         d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
                                                       - np.sqrt(np.maximum(near, 0)))
-    ok = rows & np.isfinite(d) & (far > near) & (near > 0)
+    ok = np.isfinite(d) & (far > near) & (near > 0)
     d = np.clip(np.where(ok, d, delta), 0.05 * delta, delta)
-    return np.where(ok, delta / d, 1.0)
+    out[rows] = np.where(ok, delta / d, 1.0)
+    return out
 
 
 def solve_film(geometry: BearingGeometry, viscosity: float, speed: float, e_x: float,
@@ -872,6 +934,14 @@ def equilibrium(problem: ReynoldsProblem, load, start=None, tol: float = 1e-10,
 def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
                  max_iterations: int) -> Equilibrium:
     W = load_vector(load)
+    e, state, its, res = _equilibrium_position(problem, W, start, tol, max_iterations)
+    K, C = state.perturbation()
+    return Equilibrium(e, W, state.solution(), K, C, its, res)
+
+
+def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: float,
+                          max_iterations: int):
+    """(position, solved film state, iterations, residual) of the equilibrium under W."""
     active = None
     if start is not None:
         e = np.asarray(start, dtype=float)
@@ -881,9 +951,8 @@ def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
         coarse = ReynoldsProblem(problem.geometry, problem.viscosity, problem.speed,
                                  problem.n_theta // 4, max(problem.n_z // 2, 4),
                                  end_pressure=problem.end_pressure, density=problem.density)
-        rough = equilibrium(coarse, W, tol=1e-6)
-        e = rough.eccentricity
-        active = _transfer(rough.solution, problem.mesh(*e))
+        e, rough, _, _ = _equilibrium_position(coarse, W, None, 1e-6, 60)
+        active = _transfer(rough.cav, rough.op.mesh, problem.mesh(*e))
     else:                     # half way to the bore, 45 degrees ahead of the load
         a = np.arctan2(W[1], W[0]) + np.pi / 4
         u = np.array([np.cos(a), np.sin(a)])
@@ -892,14 +961,18 @@ def _equilibrium(problem: ReynoldsProblem, load, start, tol: float,
     first_active = active
 
     def evaluate(pos, previous):
-        active = previous.cavitated.ravel() if previous is not None else first_active
-        sol, K, _ = coefficients_at(problem, *pos, active=active, boundary=False,
-                                    feed_follows=True)
-        return sol, K
+        active = previous.cav if previous is not None else first_active
+        state = problem._state(*pos, active=active)
+        if load_residual(state.force, W) < tol:     # no step is taken from it
+            return state, None
+        return state, state.perturbation(boundary=False, feed_follows=True)[0]
 
-    e, sol, its, res = newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
-    K, C = sol.state.perturbation()
-    return Equilibrium(e, W, sol, K, C, its, res)
+    return newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
+
+
+def load_residual(force: np.ndarray, load: np.ndarray) -> float:
+    """|F + W| / |W| of a film force F under a load W [-]."""
+    return float(np.hypot(*(force + load)) / np.hypot(*load))
 
 
 def load_vector(load) -> np.ndarray:
@@ -922,7 +995,8 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     ----------
     evaluate : callable
         (position / c, previous solution or None) -> (solution with ``force``, K [N/m]);
-        may raise InputError or ConvergenceError for a position it cannot solve.
+        K may be None for a solution within ``tol`` of the load (no step is taken from
+        it); may raise InputError or ConvergenceError for a position it cannot solve.
     load : ndarray (2,)
         Load on the journal [N].
     start : ndarray (2,)
@@ -950,11 +1024,13 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     Wn = float(np.hypot(*W))
     c = geometry.clearance
     sol, K = evaluate(e, None)
+    res = load_residual(sol.force, W)
+    if res < tol:
+        return e, sol, 0, res
     # the film force is known to round-off of the film's scale |K c|: when no step lowers
     # a residual below that, the journal is at its equilibrium however small the load (a
     # near-centred journal carrying a tiny load)
     floor = 16 * np.finfo(float).eps * float(np.abs(K * c).max()) / Wn
-    res = float(np.hypot(*(sol.force + W)) / Wn)
     for it in range(1, max_iterations + 1):
         if res < tol:
             return e, sol, it - 1, res
@@ -967,7 +1043,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
             trial = e + lam * step
             try:
                 new = evaluate(trial, sol)
-                new_res = float(np.hypot(*(new[0].force + W)) / Wn)
+                new_res = load_residual(new[0].force, W)
             except (InputError, ConvergenceError):
                 new, new_res = None, np.inf
             if new_res < res:
@@ -978,7 +1054,8 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
             if lam < 1e-4:
                 raise _no_equilibrium(sol.force, W, eps, wall, res, it, e)
         e, (sol, K), res = trial, new, new_res
-        wall = contact_radius(geometry, e)
+        if lam < 1.0:                 # else wall is already that of e = e + step
+            wall = contact_radius(geometry, e)
         if np.hypot(*e) > 0.99 * wall and res > tol:
             raise _no_equilibrium(sol.force, W, float(np.hypot(*e)), wall, res, it, e)
     raise ConvergenceError("static equilibrium did not converge", res, max_iterations, e)
@@ -1004,13 +1081,12 @@ def _no_equilibrium(force: np.ndarray, load: np.ndarray, eps: float, wall: float
         residual, iterations, position)
 
 
-def _transfer(solution: FilmSolution, mesh: Mesh) -> np.ndarray:
-    """The cavitated set of a solution carried over to another grid (nearest cell)."""
-    src = solution.mesh
+def _transfer(cavitated: np.ndarray, src: Mesh, mesh: Mesh) -> np.ndarray:
+    """A cavitated set on the grid src carried over to another grid (nearest cell)."""
     dt = np.abs((mesh.theta[:, None] - src.theta[None, :] + np.pi) % (2 * np.pi) - np.pi)
     it = np.argmin(dt, axis=1)
     iz = np.argmin(np.abs(mesh.zeta[:, None] - src.zeta[None, :]), axis=1)
-    return solution.cavitated[np.ix_(it, iz)].ravel()
+    return cavitated.reshape(src.n_theta, src.n_z)[np.ix_(it, iz)].ravel()
 
 
 def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
@@ -1021,9 +1097,8 @@ def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
         return 1.0
     cos, sin, base = _bore_profile(geometry)
     proj = (e[0] * cos + e[1] * sin) / n
-    with np.errstate(divide="ignore"):
-        r = np.where(proj > 0, base / np.where(proj > 0, proj, 1.0), np.inf)
-    return float(r.min())
+    towards = proj > 0
+    return float((base[towards] / proj[towards]).min()) if towards.any() else np.inf
 
 
 def minimum_film_thickness(geometry: BearingGeometry, e_x, e_y):
