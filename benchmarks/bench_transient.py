@@ -1,17 +1,20 @@
 """Time integration of the seed paper's rotor (Viana et al. 2022) on its lobed oil bearings.
 
 Run:  python benchmarks/bench_transient.py [--cases elliptical:0.25 three_lobe:0.8 ...]
-                                           [--accuracy] [--figure orbits.png]
+                                           [--repeats 3] [--accuracy] [--figure orbits.png]
 
 The rotor of :mod:`stabkit.examples.viana2022` at 35 Hz (next to its first bending mode)
 with the 3 g x 37 mm unbalance, from rest in the static equilibrium, one second of simulated
 time with the automatic step (the step error of the linear orbit at most 1 %). For each
 bearing (elliptical and three-lobe, preload 0.25 and 0.8; film grid
-``stabkit.fe_films.TRANSIENT_GRID``) it prints the wall time of the nonlinear run (a
-Reynolds solve with the squeeze term at both bearings in every Newton iteration) and of the
-linear run (the eight coefficients at the equilibrium), the Newton evaluations per step and
-the orbit at bearing 1 over the last ten revolutions.
-Targets: nonlinear at most 60 s, linear at most 2 s per simulated second.
+``stabkit.fe_films.TRANSIENT_GRID``) it prints the median wall time over ``--repeats`` runs, after a
+warm-up revolution, of the nonlinear run (a Reynolds solve with the squeeze term at both
+bearings in every Newton iteration) and of the linear run (the eight coefficients at the
+equilibrium), the Newton evaluations per step and the orbit at bearing 1 over the last ten
+revolutions, with the machine's calibration figure (the python-control per-point loop of
+benchmarks/bench_map.py, about 2.65 ms per point on the idle 2-core machine).
+Targets: nonlinear at most 60 s, linear at most 2 s per simulated second; issue 15: the
+nonlinear run of the first case at most 6 s on the idle machine.
 
 ``--accuracy`` adds, for the first case, the nonlinear orbit over 0.1 s on finer film grids
 (with the same step) and with half the step: the change of the last revolution at bearing 1
@@ -22,6 +25,7 @@ over the orbit's size;
 from __future__ import annotations
 
 import argparse
+import statistics
 import time
 
 import numpy as np
@@ -30,6 +34,8 @@ from stabkit.examples import viana2022
 from stabkit.progress import show_progress
 from stabkit.spectrum import plot_comparison
 from stabkit.fe_films import TRANSIENT_GRID
+
+from bench_map import time_loop_per_point
 
 SPEED_HZ = 35.0
 DURATION = 1.0
@@ -42,12 +48,18 @@ def case(text: str) -> tuple[str, float]:
 
 
 def run(kind: str, preload: float, linear: bool, duration: float = DURATION, grid=None,
-        steps=None):
+        steps=None, repeats: int = 1):
+    """The last result and the median wall time [s] of ``repeats`` runs after a warm-up
+    revolution."""
     model = viana2022.model(kind, preload, SPEED_HZ, grid=grid or TRANSIENT_GRID)
     model.equilibrium()
-    t0 = time.perf_counter()
-    result = model.simulate(duration, linear=linear, steps_per_revolution=steps)
-    return result, time.perf_counter() - t0
+    model.simulate(1.0 / SPEED_HZ, linear=linear, steps_per_revolution=steps)
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        result = model.simulate(duration, linear=linear, steps_per_revolution=steps)
+        times.append(time.perf_counter() - t0)
+    return result, statistics.median(times)
 
 
 def film_reference(kind: str, preload: float) -> float:
@@ -103,6 +115,7 @@ def accuracy(kind: str, preload: float) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cases", nargs="+", default=CASES, type=str)
+    parser.add_argument("--repeats", default=3, type=int)
     parser.add_argument("--accuracy", action="store_true")
     parser.add_argument("--figure", default=None)
     args = parser.parse_args()
@@ -110,13 +123,13 @@ def main() -> None:
     cases = [case(c) for c in args.cases]
     print(f"paper rotor at {SPEED_HZ:g} Hz, {DURATION:g} s simulated, film grid "
           f"{TRANSIENT_GRID[0]} x {TRANSIENT_GRID[1]} (targets: nonlinear <= 60 s, "
-          "linear <= 2 s)")
+          f"linear <= 2 s), median of {args.repeats}")
     first = {}
     for kind, preload in cases:
         print(f"{kind}, preload {preload:g} (one film evaluation "
               f"{film_reference(kind, preload) * 1e3:.2f} ms):")
         for linear in (True, False):
-            result, wall = run(kind, preload, linear)
+            result, wall = run(kind, preload, linear, repeats=args.repeats)
             print("  " + describe(result, wall))
             if (kind, preload) == cases[0]:
                 first[result.label] = result.orbit(viana2022.BEARING_NODES[0], 10)
@@ -128,6 +141,8 @@ def main() -> None:
                      f"{DURATION:g} s from rest (last 10 revolutions)", fontsize=10)
         fig.savefig(args.figure, dpi=120)
         print(f"figure: {args.figure}")
+    print(f"calibration: python-control loop "
+          f"{statistics.median(time_loop_per_point()) * 1e3:.2f} ms per point")
 
 
 if __name__ == "__main__":

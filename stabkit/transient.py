@@ -39,16 +39,19 @@ condensed on them exactly: with q_lin = S^-1 r_n and the flexibility F = B^T S^-
     R(u) = u - B^T q_lin - F f(u, u'(u)) = 0,   J = I + F (K_f + 2 C_f / dt),
 
 solved by Newton's method with J from the film's perturbation stiffness K_f and damping C_f
-at each iterate (the exact derivative of the discrete film force on its current cavitated
-set). The predictor solves the step with the films linearised about the previous step plus
-that step's remainder (its film force less the linearisation before it: the nonlinear part,
-which changes little from step to step). Newton stops when max |R| <= ``tol`` [m]; the
-correction that this iterate's Jacobian gives is then applied with the film force
-linearised, without another Reynolds solve, which leaves an error of order |R|^2 / c
-(quadratic convergence). The default tol = 1e-5 c takes one to 1.2 film solves per bearing
-and step and gives the orbits of a tolerance of 1e-13 m to 4e-9 (the seed's rotor at 35
-and 60 Hz). A step that does not converge is a :class:`ConvergenceError` with the time, the
-residual and the iterations.
+(the exact derivative of the discrete film force on its current cavitated set) at the
+step's first iterate and at every iterate that misses the tolerance. The predictor solves
+the step with the films linearised about the previous step plus that step's remainder (its
+film force less the linearisation before it: the nonlinear part, which changes little from
+step to step). Newton stops when max |R| <= ``tol`` [m]; the correction that the latest
+Jacobian gives is then applied with the film force linearised, without another Reynolds
+solve or perturbation, which leaves an error of order |R|^2 / c (quadratic convergence;
+after a missed iterate, |R| times the Jacobian's change over that iterate's correction).
+The default tol = 1e-5 c takes one to 1.5 film solves per bearing and step and gives the
+orbits of a tolerance of 1e-13 m to 4e-9 over short runs (the seed's rotor at 35 and
+60 Hz); over a second at 35 Hz, next to the first bending mode, the orbits of a tolerance
+of 1e-8 c to 2e-6 of their size. A step that does not converge is a
+:class:`ConvergenceError` with the time, the residual and the iterations.
 
 Step and error control
 ----------------------
@@ -91,7 +94,8 @@ clearance by default; below it the run stops with :class:`~stabkit.errors.Journa
 Cost
 ----
 Every Newton iteration solves the film of each bearing (an active-set solve warm-started from
-the previous cavitated set) and its perturbation, so the film grid sets the cost:
+the previous cavitated set), and the first and every missed one its perturbation, so the
+film grid sets the cost:
 :data:`~stabkit.fe_films.TRANSIENT_GRID` by default (benchmarks/bench_transient.py gives
 its accuracy against finer grids and its time per simulated second).
 
@@ -246,10 +250,11 @@ def _newton(step: _Step, supports, u_lin, u_n, v_n, lin: _Linearisation, tol: fl
     """Support forces at t_{n+1} by Newton's method on R(u) (module docstring).
 
     The predictor solves the step with f ~ f_n - K_n (u - u_n) - C_n (u' - u_n') + rho_n.
-    Every iterate gets the Jacobian of its own state; the converged one takes its last
-    correction without another evaluation. Returns the linearisation at t_{n+1} (f there,
-    the Jacobian of the last evaluated state, the step's remainder), the evaluations and the
-    residual.
+    The first iterate and every one that misses the tolerance get the Jacobian of their own
+    state; the converged one takes its last correction with the latest Jacobian, without
+    another evaluation (a converged second iterate is within a Newton correction of the
+    first). Returns the linearisation at t_{n+1} (f there, that Jacobian, the step's
+    remainder), the evaluations and the residual.
     """
     dt, F = step.dt, step.F
     f_n, Kn, Cn = lin.f, lin.K, lin.C
@@ -265,8 +270,10 @@ def _newton(step: _Step, supports, u_lin, u_n, v_n, lin: _Linearisation, tol: fl
                                    f"near the iterate ({exc})", res, it, u) from exc
         R = u - u_lin - F @ f
         res = float(np.abs(R).max())
-        Kf, Cf = support_jacobians(supports)
-        du = -np.linalg.solve(step.jacobian(Kf, Cf), R)
+        if it == 1 or res > tol:
+            Kf, Cf = support_jacobians(supports)
+            J = step.jacobian(Kf, Cf)
+        du = -np.linalg.solve(J, R)
         if res <= tol:
             f = f - (Kf + 2.0 / dt * Cf) @ du
             d = u + du - u_n
