@@ -120,6 +120,32 @@ class Wall:
         pass
 
 
+class CountedWall(Wall):
+    """A Wall that counts its Jacobian evaluations (the film's perturbations)."""
+
+    def __init__(self, k, a):
+        super().__init__(k, a)
+        self.jacobians = 0
+
+    def jacobian(self):
+        self.jacobians += 1
+        return super().jacobian()
+
+
+def test_newton_evaluates_the_jacobian_at_the_first_and_at_every_missed_iterate():
+    """The stiffening support under a sudden load needs several Newton iterations per step
+    at first: its Jacobian is evaluated once at t = 0, at the first iterate of every step
+    and at every later iterate that misses the tolerance, never at a converged iterate
+    after the first; the steps converge all the same."""
+    k, a, load = 1e6, 1e-5, 20.0
+    wall = CountedWall(k, a)
+    h = newmark(np.eye(4) * 0.1, np.eye(4) * 50.0, np.eye(4) * 1e3,
+                lambda t: np.array([load, -load, 0.0, 0.0]), [wall], np.zeros(4),
+                np.zeros(4), 1e-3, 60)
+    assert h.iterations.max() >= 3 and h.residual <= 1e-9
+    assert wall.jacobians == 1 + np.sum(1 + np.maximum(h.iterations - 2, 0))
+
+
 def test_newton_steps_back_from_where_the_film_cannot_be_solved():
     """A sudden load that the linearised support would carry only three times beyond the
     wall: the predictor lands beyond it, the step is halved back, Newton converges inside.
