@@ -255,7 +255,7 @@ class JournalBearing:
     _problems: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        check_film_grid("grid", self.grid)
+        check_film_grid("grid", self.grid, gas=self.is_gas)
 
     @property
     def is_gas(self) -> bool:

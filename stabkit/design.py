@@ -561,8 +561,6 @@ def _bearing_spec(values: dict[str, Any], variants: dict[str, str | None], data:
     """The bearing of [bearing] and [lubricant]: its bore, lubricant and grid checked."""
     kind = variants["bearing"]
     grid = values["bearing.grid"]
-    if grid is not None:
-        check_film_grid("bearing.grid", grid)
     if grid is not None and grid[0] < 8:
         raise InputError(f"bearing.grid[0]: {grid[0]} is out of range; expected at least 8 "
                          f"cells around the circumference.")
@@ -573,6 +571,8 @@ def _bearing_spec(values: dict[str, Any], variants: dict[str, str | None], data:
             raise
         raise InputError(f"bearing: {err}") from None
     fluid = _fluid(variants["lubricant"], values, data)
+    if grid is not None:
+        check_film_grid("bearing.grid", grid, gas=isinstance(fluid, Gas))
     ambient = values["lubricant.ambient_pressure"] if isinstance(fluid, Gas) else None
     return BearingSpec(kind, geometry, fluid, grid, ambient)
 

@@ -7,8 +7,8 @@ import numpy as np
 
 from .errors import InputError, matrix2
 
-__all__ = ["MAX_FILM_MEMORY", "MAX_SUPPORT_STIFFNESS", "check_film_grid", "film_memory",
-           "support_stiffness_matrix"]
+__all__ = ["FILM_BANDS", "MAX_FILM_MEMORY", "MAX_SUPPORT_STIFFNESS", "check_film_grid",
+           "film_memory", "support_stiffness_matrix"]
 
 #: Stiffest support accepted [N/m]: a 100 mm steel cube in compression, E A / L = 2e10 N/m,
 #: is five times softer; anything stiffer is a rigid mount (leave the bush out).
@@ -37,25 +37,33 @@ def support_stiffness_matrix(value) -> np.ndarray:
 MAX_FILM_MEMORY = 2 * 2 ** 30
 
 
-def film_memory(grid) -> float:
+#: Bands of doubles a film solve holds at its peak, oil and gas (:func:`film_memory`).
+FILM_BANDS = {"oil": 4, "gas": 16}
+
+
+def film_memory(grid, gas: bool = False) -> float:
     """Estimated peak memory of a film solve on ``grid`` [bytes].
 
     The film's matrix has n_theta n_z unknowns and a band of 2 n_z + 1 (the zig-zag order
-    of the oil film, the reverse Cuthill-McKee order of the gas film); a solve holds up to
-    about eight such bands of doubles (factors, right-hand sides, the perturbation): its
-    peak of traced allocations measured 6.5 times one band for an oil film of 20,000
-    cells, its resident memory 3.6 to 5.7 times for oil and gas films of 5,000 to 80,000.
+    of the oil film, the reverse Cuthill-McKee order of the gas film); a solve holds a few
+    such bands of doubles (:data:`FILM_BANDS`): the peak of traced allocations of an oil
+    equilibrium with its coefficients measured 2.5 to 2.7 bands on grids of 5,000 to 45,000
+    cells (the factor of the pressurised cells, the right-hand sides), that of a gas film's
+    coefficients at one whirl frequency 12.4 to 12.9 bands on grids of 2,500 to 20,000 (its
+    Newton Jacobian and the complex perturbation, 16 bytes a value).
 
     Parameters
     ----------
     grid : (int, int)
         Cells around the circumference and over half the length.
+    gas : bool
+        A gas film (else an oil film).
     """
     n_theta, n_z = (int(n) for n in grid)
-    return 8.0 * 8.0 * n_theta * n_z * (2 * n_z + 1)
+    return FILM_BANDS["gas" if gas else "oil"] * 8.0 * n_theta * n_z * (2 * n_z + 1)
 
 
-def check_film_grid(name: str, grid) -> None:
+def check_film_grid(name: str, grid, gas: bool = False) -> None:
     """Refuse a film grid whose solve would need more than :data:`MAX_FILM_MEMORY`.
 
     Parameters
@@ -64,18 +72,20 @@ def check_film_grid(name: str, grid) -> None:
         The grid's field, for the message (e.g. "bearing.grid").
     grid : (int, int)
         Cells around the circumference and over half the length.
+    gas : bool
+        A gas film (else an oil film).
 
     Raises
     ------
     InputError
         Naming the field, the memory needed and a grid of the same n_theta that fits.
     """
-    need = film_memory(grid)
+    need = film_memory(grid, gas)
     if need <= MAX_FILM_MEMORY:
         return
     n_theta, n_z = (int(n) for n in grid)
     fit = n_z
-    while fit > 1 and film_memory((n_theta, fit)) > MAX_FILM_MEMORY:
+    while fit > 1 and film_memory((n_theta, fit), gas) > MAX_FILM_MEMORY:
         fit = int(fit * 0.9)
     raise InputError(f"{name}: [{n_theta}, {n_z}] needs about {need / 2 ** 30:.3g} GiB for one "
                      f"film solve, more than the {MAX_FILM_MEMORY / 2 ** 30:g} GiB allowed; "

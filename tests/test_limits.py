@@ -42,16 +42,20 @@ def test_the_python_api_refuses_the_same_grid():
 def test_the_memory_estimate_bounds_a_measured_solve():
     """The estimate is above the peak of the allocations of a real solve (tracemalloc, which
     numpy reports to) and within a factor of two of it, so the limit refuses what would not
-    fit without refusing what would."""
-    bearing = JournalBearing(BearingGeometry.plain(0.05, 0.1, 100e-6), Oil.iso_vg(32),
-                             grid=(200, 100))
-    tracemalloc.start()
-    try:
-        bearing.equilibrium((0.0, -2000.0), 300.0)
-        used = tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-    assert used <= film_memory((200, 100)) <= 2 * used
+    fit without refusing what would: an oil equilibrium with its coefficients and a gas
+    film's coefficients at one whirl frequency."""
+    oil = JournalBearing(BearingGeometry.plain(0.05, 0.1, 100e-6), Oil.iso_vg(32),
+                         grid=(200, 100))
+    gas = JournalBearing(BearingGeometry.plain(6e-3, 6e-3, 10e-6), Gas.air(), grid=(200, 50))
+    for bearing, solve in ((oil, lambda: oil.equilibrium((0.0, -2000.0), 300.0)),
+                           (gas, lambda: gas.coefficients(5e4, 2.5e4, eccentricity=(0.3, 0.0)))):
+        tracemalloc.start()
+        try:
+            solve()
+            used = tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+        assert used <= film_memory(bearing.grid, bearing.is_gas) <= 2 * used
 
 
 def test_gas_grid_advice_stays_within_the_schema():
