@@ -39,10 +39,11 @@ from .errors import positive as _positive
 from .fe import FERotor, LinearBearing, node_index
 from .film.coefficients import FilmCoefficients
 from .film.incompressible import (
+    FilmSolution,
     ReynoldsProblem,
-    coefficients_at,
     equilibrium,
     minimum_film_thickness,
+    newton_journal,
 )
 from .models.fe_rotor import per_node
 from .limits import support_stiffness_matrix
@@ -82,8 +83,9 @@ class FilmSupport:
     Notes
     -----
     :meth:`force` solves the film at (u/c, u') with the squeeze term, starting the active-set
-    iteration from the previous cavitated set; :meth:`jacobian` gives K and C of the last
-    solved state (perturbation on its cavitated set, the derivative Newton needs).
+    iteration from the previous cavitated set, and keeps the film as :attr:`solution`;
+    :meth:`jacobian` gives K and C of that film (perturbation on its cavitated set, the
+    derivative Newton needs).
     """
 
     def __init__(self, node: int, problem: ReynoldsProblem,
@@ -96,7 +98,7 @@ class FilmSupport:
                               else _positive("contact limit", contact_limit, "m"))
         self.solves = 0
         self._active: np.ndarray | None = None
-        self.state = None
+        self.solution: FilmSolution | None = None
 
     def force(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Film force on the journal [N] at displacement u [m] and velocity v [m/s].
@@ -110,13 +112,13 @@ class FilmSupport:
                                  active=self._active)
         self.solves += 1
         self._active = sol.cavitated.ravel()
-        self.state = sol.state
+        self.solution = sol
         return sol.force
 
     def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) [N/m, N s/m] at the last state of :meth:`force` (derivatives of that
         force, whose feed line, for a bore fed at its largest film, follows the journal)."""
-        return self.state.perturbation(boundary=False, feed_follows=True)
+        return self.solution.state.perturbation(boundary=False, feed_follows=True)
 
     def check(self, u: np.ndarray, t: float) -> None:
         """Raise :class:`JournalContact` if the film at u [m] (time t [s]) is thinner
@@ -309,6 +311,11 @@ class RotorOnFilms:
     support_stiffness, support_damping : float, array_like (2, 2) or mapping, optional
         k_e [N/m] and c_e [N s/m] between each bush and the housing (an O-ring, a squeeze
         film as its coefficients), given with ``bush_mass``.
+    start : StaticEquilibrium, optional
+        An equilibrium of the same rotor and loads (at a neighbouring speed) whose journal
+        positions start the bearings' Newton iterations; without it each starts from its
+        film's own equilibrium solve. The equilibrium found is the same either way, to the
+        iterations' tolerance.
 
     Notes
     -----
@@ -326,6 +333,7 @@ class RotorOnFilms:
     bush_mass: float | Mapping | None = None
     support_stiffness: object = None
     support_damping: object = None
+    start: StaticEquilibrium | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.rotor, FERotor):
@@ -418,6 +426,11 @@ class RotorOnFilms:
         """Static equilibrium under :attr:`static_force` (computed once)."""
         return self._equilibrium
 
+    @property
+    def solved_equilibrium(self) -> StaticEquilibrium | None:
+        """The static equilibrium if :meth:`equilibrium` has found it, None otherwise."""
+        return self.__dict__.get("_equilibrium")
+
     @cached_property
     def _equilibrium(self) -> StaticEquilibrium:
         with one_blas_thread():
@@ -487,18 +500,19 @@ def pinned_reactions(rotor: FERotor, static_force: np.ndarray, nodes) -> dict[in
 
 
 def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
-    """Per-bearing equilibria under the pinned-rotor reactions, then Newton on the rotor
-    (and the bushes on their supports)."""
+    """Per-bearing equilibria under the pinned-rotor reactions (each from
+    :attr:`RotorOnFilms.start`, when given), then Newton on the rotor (and the bushes on
+    their supports); the coefficients come from the films solved at the final position."""
     rotor, f_rotor = model.rotor, model.static_force
     K = model.matrices[2]
     n = rotor.n_dof
     nodes = model.bearing_nodes
     reactions = pinned_reactions(rotor, f_rotor, nodes)
     supports = model.supports(linear=False)
-    u = np.concatenate([_start_position(model, j, reactions[j]) for j in nodes])
+    u, fb = (np.concatenate(p) for p in zip(*(
+        _journal_equilibrium(model, s, reactions[s.node]) for s in supports), strict=True))
     B = model.connectivity
     f = np.pad(f_rotor, (0, model.n_coordinates - n))
-    fb = _static_forces(supports, u)
     Kf = support_jacobians(supports)[0]
     q = np.linalg.solve(K + B @ Kf @ B.T, f + B @ (fb + Kf @ u))
     scale = max(np.abs(f).max(), 1.0)
@@ -514,15 +528,15 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
         raise ConvergenceError("static equilibrium of the rotor in its films did not "
                                "converge", res, 30, q)
     films, ecc, pos, force = {}, {}, {}, {}
-    for k, j in enumerate(nodes):
+    for k, (j, s) in enumerate(zip(nodes, supports, strict=True)):
         pos[j], force[j] = u[2 * k:2 * k + 2].copy(), fb[2 * k:2 * k + 2].copy()
         b = model.bearings[j]
         if isinstance(b, FilmCoefficients):
             films[j] = b
             continue
-        c = b.geometry.clearance
-        ecc[j] = pos[j] / c
-        _, Kj, Cj = coefficients_at(model.problems[j], *ecc[j], boundary=False)
+        ecc[j] = pos[j] / b.geometry.clearance
+        # the support's last film is the one at the final position
+        Kj, Cj = s.solution.state.perturbation(boundary=False)
         films[j] = FilmCoefficients(Kj, Cj, speed=model.speed)
     bush = {j: q[model.bush_dofs(j)].copy() for j in model.bushes}
     return StaticEquilibrium(q[:n].reshape(-1, 4), pos, ecc, force, films, it - 1, res,
@@ -537,10 +551,29 @@ def _static_forces(supports, u: np.ndarray) -> np.ndarray:
                                f"({exc})", np.inf, 0, u) from exc
 
 
-def _start_position(model: RotorOnFilms, node: int, reaction: np.ndarray) -> np.ndarray:
-    """Journal position [m] at which its film alone carries the pinned-rotor reaction."""
-    b = model.bearings[node]
+def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """Journal position [m] at which its film alone carries the pinned-rotor reaction, and
+    the film force there [N].
+
+    Newton on the support's film (:func:`~stabkit.film.incompressible.newton_journal`)
+    from the position at :attr:`RotorOnFilms.start`, or from the film's own equilibrium
+    solve without one; the support is left at the film of the position returned.
+    """
+    b = model.bearings[support.node]
     if isinstance(b, FilmCoefficients) or not np.any(reaction):
-        return np.zeros(2)
-    eq = equilibrium(model.problems[node], -reaction)
-    return eq.eccentricity * b.geometry.clearance
+        return np.zeros(2), support.force(np.zeros(2), np.zeros(2))
+    c = b.geometry.clearance
+    if model.start is None:
+        start = equilibrium(model.problems[support.node], -reaction).eccentricity
+    else:
+        start = model.start.position[support.node] / c
+
+    def evaluate(pos, previous):
+        support.force(pos * c, np.zeros(2))
+        return support.solution, support.jacobian()[0]
+
+    e, sol, _, _ = newton_journal(evaluate, -reaction, start, b.geometry, 1e-10, 60)
+    if support.solution is not sol:       # the last trial was not the one returned
+        support.force(e * c, np.zeros(2))
+    return e * c, support.solution.force
