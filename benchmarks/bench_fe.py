@@ -9,8 +9,10 @@ pinned rotor, the interconnected python-control model (full and reduced to 8 pin
 per plane) and its eigenvalues (python-control's ``poles``, timed on one BLAS thread and on
 the default threads: on a busy 2-core machine multithreaded LAPACK is far slower for these
 few-hundred-state problems; ``fe_rotor_modes`` runs on one thread itself). Then the bundled
-flexible rotor over speed (``Study.threshold``, medians of 3): films at
-each speed's static equilibrium, threshold search and Campbell diagram.
+flexible rotor over speed (``Study.threshold``, medians of 3 after a warm-up): films at
+each speed's static equilibrium, threshold search and Campbell diagram. Last the machine's
+calibration figure (the python-control per-point loop of bench_map.py, about 2.65 ms on the
+quiet machine) to scale figures from a busy one.
 """
 
 from __future__ import annotations
@@ -20,6 +22,8 @@ import time
 
 import numpy as np
 from threadpoolctl import threadpool_limits
+
+from bench_map import time_loop_per_point
 
 from stabkit import FilmCoefficients
 from stabkit.design import load_design
@@ -53,8 +57,9 @@ def main() -> None:
           f"{modes.frequencies[:2].round(2)} Hz")
     speeds = np.linspace(0, 2 * np.pi * 80, 50)
     t, campbell = timed(lambda: fe_campbell(ROTOR, speeds, pinned=(2, 16), count=6))
-    print(f"Campbell, 50 speeds:                          {t * 1e3:7.1f} ms; forward "
-          f"critical speeds {(campbell.critical_speeds() / 2 / np.pi).round(2)} Hz")
+    print(f"Campbell, 50 speeds:                          {t * 1e3:7.1f} ms "
+          f"({t / speeds.size * 1e3:.2f} ms per speed); forward critical speeds "
+          f"{(campbell.critical_speeds() / 2 / np.pi).round(2)} Hz")
     for modal in (None, 8):
         t, model = timed(lambda m=modal: fe_rotor_bearing_model(ROTOR, SPEED, FILMS,
                                                                 modal=m))
@@ -67,11 +72,14 @@ def main() -> None:
               f"{tm * 1e3:6.1f} ms); least damped {least.imag / 2 / np.pi:.2f} Hz, "
               f"zeta {-least.real / abs(least):.4f}")
     design = load_design(bundled_example("viana2022"))
+    Study(design).threshold()                                       # warm-up
     t, flex = timed(lambda: Study(design).threshold(), runs=3)
     print(f"flexible rotor over speed (stabkit/examples/viana2022.toml, films on their own "
           f"192 x 12 grid at {len(flex.system.models)} speeds, threshold and 27-speed "
           f"Campbell): {t:6.2f} s; onset {flex.threshold.speed * 30 / np.pi:,.0f} rpm, "
           f"critical speeds {(flex.critical_speeds / 2 / np.pi).round(2)} Hz")
+    print(f"calibration: python-control loop "
+          f"{statistics.median(time_loop_per_point()) * 1e3:.2f} ms per point")
 
 
 if __name__ == "__main__":

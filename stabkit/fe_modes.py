@@ -34,7 +34,8 @@ _RPM = 30 / np.pi
 
 
 def fe_rotor_modes(rotor: FERotor, speed: float = 0.0, bearings: Sequence[LinearBearing] = (),
-                   pinned: Sequence[int] = (), clamped: Sequence[int] = ()) -> FEModes:
+                   pinned: Sequence[int] = (), clamped: Sequence[int] = (),
+                   count: int | None = None) -> FEModes:
     """Complex modes at shaft speed ``speed`` [rad/s].
 
     Without bearings or constraints the rotor is free-free: its first modes are the
@@ -53,6 +54,9 @@ def fe_rotor_modes(rotor: FERotor, speed: float = 0.0, bearings: Sequence[Linear
         Nodes whose translations are fixed (rotations free).
     clamped : sequence of int
         Nodes with all four coordinates fixed.
+    count : int, optional
+        Keep only the ``count`` oscillating modes of lowest natural frequency (as a Campbell
+        diagram does); every mode by default.
 
     Returns
     -------
@@ -63,7 +67,7 @@ def fe_rotor_modes(rotor: FERotor, speed: float = 0.0, bearings: Sequence[Linear
     m, free, bearing_nodes = rotor.supported(bearings, pinned, clamped)
     return structure_modes(rotor, omega, m.M, m.C + omega * m.G, m.K, free, bearing_nodes,
                            rotor.node_indices(pinned, "pinned"),
-                           rotor.node_indices(clamped, "clamped"))
+                           rotor.node_indices(clamped, "clamped"), count)
 
 
 def fe_campbell(rotor: FERotor, speeds, bearings: Sequence[LinearBearing] | Callable = (),
@@ -96,14 +100,19 @@ def fe_campbell(rotor: FERotor, speeds, bearings: Sequence[LinearBearing] | Call
                          "values [rad/s].")
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
         raise InputError(f"count must be a positive integer, got {shown(count)}.")
-    return FECampbell.from_modes(w, [
-        fe_rotor_modes(rotor, speed, bearings(speed) if callable(bearings) else bearings,
-                       pinned, clamped) for speed in w], count)
+    if callable(bearings):
+        modes = [fe_rotor_modes(rotor, speed, bearings(speed), pinned, clamped, count)
+                 for speed in w]
+    else:                               # the same matrices at every speed
+        m, free, bearing_nodes = rotor.supported(bearings, pinned, clamped)
+        modes = [structure_modes(rotor, speed, m.M, m.C + speed * m.G, m.K, free,
+                                 bearing_nodes, count=count) for speed in w]
+    return FECampbell.from_modes(w, modes, count)
 
 
 def structure_modes(rotor: FERotor, speed: float, M, D, K, free=None,
                     bearing_nodes: tuple[int, ...] = (), pinned: tuple[int, ...] = (),
-                    clamped: tuple[int, ...] = ()) -> FEModes:
+                    clamped: tuple[int, ...] = (), count: int | None = None) -> FEModes:
     """Complex modes of M q'' + D q' + K q = 0 for a rotor's structure.
 
     Parameters
@@ -119,6 +128,9 @@ def structure_modes(rotor: FERotor, speed: float, M, D, K, free=None,
         The coordinates not held at zero; all by default.
     bearing_nodes, pinned, clamped : tuple of int
         The supports, recorded in the result.
+    count : int, optional
+        Keep only the ``count`` oscillating modes of lowest natural frequency; every mode
+        by default.
 
     Returns
     -------
@@ -128,17 +140,58 @@ def structure_modes(rotor: FERotor, speed: float, M, D, K, free=None,
     n = M.shape[0]
     free = np.arange(n) if free is None else np.asarray(free)
     sub = np.ix_(free, free)
+    Mf, Df, Kf = M[sub], D[sub], K[sub]
     with one_blas_thread():             # small dense problems: one thread is fastest
-        w, V = np.linalg.eig(state_matrix(M[sub], D[sub], K[sub]))
-    scale = max(np.abs(w).max(), 1.0)
-    keep = np.flatnonzero(w.imag >= -1e-12 * scale)
-    keep = keep[np.lexsort((np.abs(w[keep].imag), np.abs(w[keep])))]
-    shapes = np.zeros((keep.size, n), dtype=complex)
-    shapes[:, free] = V[:free.size, keep].T
+        A = state_matrix(Mf, Df, Kf)
+        V = None
+        if count is None:
+            w, V = np.linalg.eig(A)
+        else:                           # the few vectors kept from their eigenvalues
+            w = np.linalg.eigvals(A)
+            if _repeated(w, _kept(w, count)[0]):     # no one vector: as eig chooses
+                w, V = np.linalg.eig(A)
+        keep, tol = _kept(w, count)
+        shapes = np.zeros((keep.size, n), dtype=complex)
+        shapes[:, free] = (V[:free.size, keep].T if V is not None else
+                           [_null_vector(Mf, Df, Kf, w[k]) for k in keep])
     names = [f"n{j}_{c}" for j in range(rotor.n_nodes) for c in "xy"]
-    modes = [_fe_mode(complex(w[k]), q[:rotor.n_dof].reshape(-1, 4), 1e-12 * scale, names)
+    modes = [_fe_mode(complex(w[k]), q[:rotor.n_dof].reshape(-1, 4), tol, names)
              for k, q in zip(keep, shapes, strict=True)]
     return FEModes(rotor, speed, modes, w, bearing_nodes, pinned, clamped)
+
+
+def _null_vector(M: np.ndarray, D: np.ndarray, K: np.ndarray, s: complex) -> np.ndarray:
+    """q with (s^2 M + s D + K) q = 0 at an eigenvalue s [rad/s] of the structure: two
+    steps of inverse iteration (s is exact to round-off, so each step multiplies the other
+    modes' parts by |s - s_true| / |s_j - s|, far below round-off)."""
+    Q = (s * s) * M + s * D + K
+    q = np.linalg.solve(Q, np.linspace(1.0, 2.0, Q.shape[0]))
+    q = np.linalg.solve(Q, q / np.abs(q).max())
+    return q / np.abs(q).max()
+
+
+def _repeated(w: np.ndarray, keep: np.ndarray) -> bool:
+    """True when an eigenvalue of ``keep`` lies within 1e-6 of its size of another one
+    (a repeated eigenvalue, such as a whirl pair at rest, or too close for
+    :func:`_null_vector`)."""
+    for k in keep:
+        d = np.abs(w - w[k])
+        d[k] = np.inf
+        if d.min() <= 1e-6 * abs(w[k]):
+            return True
+    return False
+
+
+def _kept(w: np.ndarray, count: int | None) -> tuple[np.ndarray, float]:
+    """Indices of the eigenvalues with Im(s) >= 0 in order of |s| (only the first
+    ``count`` oscillating ones when given), and the tolerance on Im(s) [rad/s] below which
+    a mode does not oscillate."""
+    tol = 1e-12 * max(np.abs(w).max(), 1.0)
+    keep = np.flatnonzero(w.imag >= -tol)
+    keep = keep[np.lexsort((np.abs(w[keep].imag), np.abs(w[keep])))]
+    if count is not None:
+        keep = keep[np.abs(w[keep].imag) > tol][:count]
+    return keep, tol
 
 
 def _whirl(shape: np.ndarray) -> str:
@@ -208,7 +261,8 @@ class FEModes:
         Shaft speed [rad/s].
     modes : list of FEMode
         Modes with Im(s) >= 0, in order of natural frequency |s| (heavily damped modes,
-        such as the high modes under stiffness-proportional damping, come late).
+        such as the high modes under stiffness-proportional damping, come late); only the
+        lowest oscillating ones when built with a ``count``.
     eigenvalues : ndarray
         Every eigenvalue of the state matrix, conjugates included [rad/s].
     bearing_nodes, pinned, clamped : tuple of int
@@ -303,7 +357,8 @@ class FECampbell:
 
     @classmethod
     def from_modes(cls, speeds, modes: Sequence[FEModes], count: int = 8) -> FECampbell:
-        """The ``count`` oscillating modes of lowest natural frequency of each FEModes.
+        """The ``count`` oscillating modes of lowest natural frequency of each FEModes
+        (which need hold no more: see the ``count`` of :func:`structure_modes`).
 
         Parameters
         ----------
@@ -404,7 +459,7 @@ class FECampbell:
         return ax
 
 
-def modes_on_films(system: RotorOnFilms) -> FEModes:
+def modes_on_films(system: RotorOnFilms, count: int | None = None) -> FEModes:
     """Modes of the linear model of a rotor on its films: the rotor (and its bushes on their
     supports) on the films' eight coefficients at the static equilibrium
     (:func:`structure_modes`; without bushes the same as :func:`fe_rotor_modes` on
@@ -414,17 +469,20 @@ def modes_on_films(system: RotorOnFilms) -> FEModes:
     ----------
     system : RotorOnFilms
         The rotor on its films at one speed.
+    count : int, optional
+        Keep only the ``count`` oscillating modes of lowest natural frequency; every mode
+        by default.
 
     Returns
     -------
     FEModes
     """
     return structure_modes(system.rotor, system.speed, *system.linear_matrices,
-                           bearing_nodes=system.bearing_nodes)
+                           bearing_nodes=system.bearing_nodes, count=count)
 
 
-def state_space_modes(rotor: FERotor, speed: float, model, bearing_nodes: tuple[int, ...] = ()
-                      ) -> FEModes:
+def state_space_modes(rotor: FERotor, speed: float, model, bearing_nodes: tuple[int, ...] = (),
+                      count: int | None = None) -> FEModes:
     """Modes of a python-control model of the FE rotor whose states include the rotor's
     displacements (``rotor_n<j>_x`` ... ``rotor_n<j>_theta_y``, the full model of
     :func:`stabkit.models.fe_rotor_bearing_model`), with the shapes of those.
@@ -445,6 +503,9 @@ def state_space_modes(rotor: FERotor, speed: float, model, bearing_nodes: tuple[
         The model, with the rotor's displacement states by name.
     bearing_nodes : tuple of int
         The bearing nodes, recorded in the result.
+    count : int, optional
+        Keep only the ``count`` oscillating modes of lowest natural frequency; every mode
+        by default.
 
     Returns
     -------
@@ -460,10 +521,7 @@ def state_space_modes(rotor: FERotor, speed: float, model, bearing_nodes: tuple[
                          "reduction hides them): build it with modal=None.") from None
     with one_blas_thread():
         w, V = np.linalg.eig(np.asarray(model.A, dtype=float))
-    scale = max(np.abs(w).max(), 1.0)
-    keep = np.flatnonzero(w.imag >= -1e-12 * scale)
-    keep = keep[np.lexsort((np.abs(w[keep].imag), np.abs(w[keep])))]
+    keep, tol = _kept(w, count)
     names = [f"n{j}_{c}" for j in range(rotor.n_nodes) for c in "xy"]
-    modes = [_fe_mode(complex(w[k]), V[rows, k].reshape(-1, 4), 1e-12 * scale, names)
-             for k in keep]
+    modes = [_fe_mode(complex(w[k]), V[rows, k].reshape(-1, 4), tol, names) for k in keep]
     return FEModes(rotor, speed, modes, w, tuple(bearing_nodes), (), ())

@@ -92,9 +92,10 @@ class FlexibleRotorSystem:
         parts = [{j: b[k] for j, b in bushes.items()} if bushes else None for k in range(3)]
         return fe_rotor_bearing_model(self.rotor, self.speed, self.films, *parts)
 
-    def modes(self) -> FEModes:
-        """The modes of the linear model (:func:`~stabkit.fe_modes.modes_on_films`)."""
-        return modes_on_films(self.on_films)
+    def modes(self, count: int | None = None) -> FEModes:
+        """The modes of the linear model (:func:`~stabkit.fe_modes.modes_on_films`; only
+        the ``count`` oscillating ones of lowest natural frequency when given)."""
+        return modes_on_films(self.on_films, count)
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,10 +144,11 @@ class RotorOnGasFilms:
         blocks (:func:`~stabkit.models.fe_rotor_bearing_model`)."""
         return fe_rotor_bearing_model(self.rotor, self.speed, self.impedances, **self.bushes)
 
-    def modes(self) -> FEModes:
-        """The modes of the model (:func:`~stabkit.fe_modes.state_space_modes`)."""
+    def modes(self, count: int | None = None) -> FEModes:
+        """The modes of the model (:func:`~stabkit.fe_modes.state_space_modes`; only the
+        ``count`` oscillating ones of lowest natural frequency when given)."""
         return state_space_modes(self.rotor, self.speed, self.model(),
-                                 tuple(sorted(self.impedances)))
+                                 tuple(sorted(self.impedances)), count)
 
 
 @dataclass(eq=False)
@@ -413,8 +415,8 @@ def flexible_stability(system: FlexibleSpeedSystem, design_speed: float, speed_r
         speeds = np.unique(np.concatenate([np.linspace(lo, hi, int(campbell_points)),
                                            extra]))
         campbell = FECampbell.from_modes(
-            speeds, [system.at(s).modes() for s in progress(speeds, "films over speed")],
-            count)
+            speeds, [system.at(s).modes(count)
+                     for s in progress(speeds, "films over speed")], count)
         modes = system.at(w).modes()
     return FlexibleStability(w, (lo, hi), onset, modes, campbell, system,
                              time.perf_counter() - t0)

@@ -455,6 +455,27 @@ def test_campbell_forward_rises_backward_falls():
     assert c.to_dict()["frequencies_Hz"][0][0] == pytest.approx(f[0, 0])
 
 
+@pytest.mark.parametrize("speed", [0.0, 4000 * RPM])
+def test_the_lowest_oscillating_modes_alone_are_those_of_all_modes(speed):
+    """The ``count`` modes a Campbell diagram keeps (eigenvalues alone, then their vectors by
+    inverse iteration; at rest, where whirl pairs repeat, the eigenvectors LAPACK chooses)
+    are the first oscillating ones of the full eigendecomposition: eigenvalues to round-off
+    of the largest (1e-12 of it), whirl alike, shapes to 1e-9 up to the phase (the largest
+    translation of a circular whirl is x or y by round-off)."""
+    rotor, bearings = example("5.9.1")
+    full = [m for m in fe_rotor_modes(rotor, speed, bearings).modes
+            if m.mode.whirl != "none"][:6]
+    kept = fe_rotor_modes(rotor, speed, bearings, count=6)
+    assert len(kept.modes) == 6
+    top = np.abs(kept.eigenvalues).max()
+    for a, b in zip(full, kept.modes, strict=True):
+        assert abs(a.mode.eigenvalue - b.mode.eigenvalue) < 1e-12 * top
+        assert a.mode.whirl == b.mode.whirl
+        if speed:                     # a repeated pair has no one shape
+            phase = np.vdot(b.shape, a.shape)
+            np.testing.assert_allclose(b.shape * phase / abs(phase), a.shape, atol=1e-9)
+
+
 def test_modes_plot_and_dict():
     rotor, bearings = example("5.9.1")
     modes = fe_rotor_modes(rotor, 4000 * RPM, bearings)

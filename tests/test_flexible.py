@@ -68,6 +68,25 @@ def test_control_model_and_fe_modes_agree_at_the_design_speed(stability):
     np.testing.assert_allclose(a, b, rtol=1e-7, atol=1e-6 * np.abs(b).max())
 
 
+def test_equilibrium_from_the_nearest_speed_is_the_one_found_cold():
+    """Continuation over speed: the equilibrium at 40 Hz started from the one at 35 Hz is
+    the one found from scratch, to the Newton iterations' tolerance (force residual 1e-10
+    of the load): journal positions to 1e-8, the eight coefficients to 1e-6."""
+    design = fast_rotor(nonlinear=False)
+    w0, w1 = 2 * np.pi * 35.0, 2 * np.pi * 40.0
+    system = Study(design).flexible_system
+    system.at(w0).films
+    warm = system.at(w1).on_films
+    cold = Study(design).flexible_system.at(w1).on_films
+    assert warm.start is system.at(w0).on_films.equilibrium() and cold.start is None
+    a, b = warm.equilibrium(), cold.equilibrium()
+    for j in a.position:
+        np.testing.assert_allclose(a.position[j], b.position[j], rtol=1e-8)
+        for name in ("K", "C"):
+            x, y = getattr(a.films[j], name), getattr(b.films[j], name)
+            np.testing.assert_allclose(x, y, atol=1e-6 * np.abs(y).max())
+
+
 def test_critical_speed_is_the_first_bending_mode(stability):
     """One forward critical speed in the range once critically damped modes (the journals
     moving in their films, damping ratio near 0.9) are left out: the first bending mode,
