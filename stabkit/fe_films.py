@@ -115,6 +115,12 @@ class FilmSupport:
         self.solution = sol
         return sol.force
 
+    def start_from(self, solution: FilmSolution) -> None:
+        """Start the next solve's active-set iteration from the cavitated set of another
+        solution of this film (e.g. at a neighbouring speed); the film solved is the same
+        from any start."""
+        self._active = solution.cavitated.ravel()
+
     def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) [N/m, N s/m] at the last state of :meth:`force` (derivatives of that
         force, whose feed line, for a bore fed at its largest film, follows the journal)."""
@@ -207,6 +213,9 @@ class StaticEquilibrium:
     bush_position : dict int -> ndarray (2,)
         Position (x, y) of the floating bush at each bearing node on a support [m]; the
         journal's position in its film (:attr:`position`) is relative to it.
+    solutions : dict int -> FilmSolution
+        The film of each oil bearing at the equilibrium (pressure, cavitated set; not in
+        :meth:`to_dict`).
     """
 
     deflection: np.ndarray
@@ -217,6 +226,7 @@ class StaticEquilibrium:
     iterations: int
     residual: float
     bush_position: dict = field(default_factory=dict)
+    solutions: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         """Plain-Python form (SI units) for JSON."""
@@ -527,7 +537,7 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
     else:
         raise ConvergenceError("static equilibrium of the rotor in its films did not "
                                "converge", res, 30, q)
-    films, ecc, pos, force = {}, {}, {}, {}
+    films, ecc, pos, force, solutions = {}, {}, {}, {}, {}
     for k, (j, s) in enumerate(zip(nodes, supports, strict=True)):
         pos[j], force[j] = u[2 * k:2 * k + 2].copy(), fb[2 * k:2 * k + 2].copy()
         b = model.bearings[j]
@@ -536,11 +546,12 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
             continue
         ecc[j] = pos[j] / b.geometry.clearance
         # the support's last film is the one at the final position
+        solutions[j] = s.solution
         Kj, Cj = s.solution.state.perturbation(boundary=False)
         films[j] = FilmCoefficients(Kj, Cj, speed=model.speed)
     bush = {j: q[model.bush_dofs(j)].copy() for j in model.bushes}
     return StaticEquilibrium(q[:n].reshape(-1, 4), pos, ecc, force, films, it - 1, res,
-                             bush)
+                             bush, solutions)
 
 
 def _static_forces(supports, u: np.ndarray) -> np.ndarray:
@@ -557,8 +568,9 @@ def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
     the film force there [N].
 
     Newton on the support's film (:func:`~stabkit.film.incompressible.newton_journal`)
-    from the position at :attr:`RotorOnFilms.start`, or from the film's own equilibrium
-    solve without one; the support is left at the film of the position returned.
+    from the position and cavitated set at :attr:`RotorOnFilms.start`, or from the film's
+    own equilibrium solve without one; the support is left at the film of the position
+    returned.
     """
     b = model.bearings[support.node]
     if isinstance(b, FilmCoefficients) or not np.any(reaction):
@@ -568,6 +580,7 @@ def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
         start = equilibrium(model.problems[support.node], -reaction).eccentricity
     else:
         start = model.start.position[support.node] / c
+        support.start_from(model.start.solutions[support.node])
 
     def evaluate(pos, previous):
         support.force(pos * c, np.zeros(2))
