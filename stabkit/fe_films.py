@@ -41,6 +41,7 @@ from .film.coefficients import FilmCoefficients
 from .film.incompressible import (
     FilmSolution,
     ReynoldsProblem,
+    contact_radius,
     equilibrium,
     minimum_film_thickness,
     newton_journal,
@@ -321,10 +322,13 @@ class RotorOnFilms:
     support_stiffness, support_damping : float, array_like (2, 2) or mapping, optional
         k_e [N/m] and c_e [N s/m] between each bush and the housing (an O-ring, a squeeze
         film as its coefficients), given with ``bush_mass``.
-    start : StaticEquilibrium, optional
-        An equilibrium of the same rotor and loads (at a neighbouring speed) whose journal
-        positions start the bearings' Newton iterations; without it each starts from its
-        film's own equilibrium solve. The equilibrium found is the same either way, to the
+    start : mapping float -> StaticEquilibrium, optional
+        Equilibria of the same rotor and loads at one or two other speeds [rad/s], the
+        nearest solved (continuation over speed): each bearing's Newton iteration starts
+        from its journal positions there, on the line through both in speed (or from the
+        nearest alone, if that line leads within a tenth of the way of the bore), and from
+        the nearest's cavitated set; without them each starts from its film's own
+        equilibrium solve. The equilibrium found is the same either way, to the
         iterations' tolerance.
 
     Notes
@@ -343,7 +347,7 @@ class RotorOnFilms:
     bush_mass: float | Mapping | None = None
     support_stiffness: object = None
     support_damping: object = None
-    start: StaticEquilibrium | None = None
+    start: Mapping | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.rotor, FERotor):
@@ -562,6 +566,27 @@ def _static_forces(supports, u: np.ndarray) -> np.ndarray:
                                f"({exc})", np.inf, 0, u) from exc
 
 
+def _nearest(model: RotorOnFilms) -> float:
+    """The speed of :attr:`RotorOnFilms.start` nearest the model's [rad/s]."""
+    return min(model.start, key=lambda w: abs(w - model.speed))
+
+
+def _predicted_position(model: RotorOnFilms, node: int) -> np.ndarray:
+    """Journal position [m] at the model's speed on the line in speed through those of
+    :attr:`RotorOnFilms.start`; the nearest one's where there is one only, or where the
+    line leads within a tenth of the way of the bore."""
+    near = _nearest(model)
+    u = model.start[near].position[node]
+    other = [w for w in model.start if w != near]
+    if not other:
+        return u
+    far = other[0]
+    line = u + (u - model.start[far].position[node]) * (model.speed - near) / (near - far)
+    g = model.bearings[node].geometry
+    e = line / g.clearance
+    return line if np.hypot(*e) < 0.9 * contact_radius(g, e) else u
+
+
 def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
                          ) -> tuple[np.ndarray, np.ndarray]:
     """Journal position [m] at which its film alone carries the pinned-rotor reaction, and
@@ -576,11 +601,11 @@ def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
     if isinstance(b, FilmCoefficients) or not np.any(reaction):
         return np.zeros(2), support.force(np.zeros(2), np.zeros(2))
     c = b.geometry.clearance
-    if model.start is None:
+    if not model.start:
         start = equilibrium(model.problems[support.node], -reaction).eccentricity
     else:
-        start = model.start.position[support.node] / c
-        support.start_from(model.start.solutions[support.node])
+        start = _predicted_position(model, support.node) / c
+        support.start_from(model.start[_nearest(model)].solutions[support.node])
 
     def evaluate(pos, previous):
         support.force(pos * c, np.zeros(2))

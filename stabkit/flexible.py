@@ -178,8 +178,8 @@ class FlexibleSpeedSystem:
         model holds at every frequency).
     models : dict
         Speed [rad/s] -> RotorOnFilms on ``film_grid`` (the cache; its static
-        equilibrium is solved when first asked for, from the one solved at the nearest
-        speed), or RotorOnGasFilms for gas films.
+        equilibrium is solved when first asked for, from those solved at the nearest
+        speeds), or RotorOnGasFilms for gas films.
     """
 
     rotor: FERotor
@@ -216,17 +216,18 @@ class FlexibleSpeedSystem:
             self.models[w] = (self._on_gas_films(w) if self.is_gas else
                               RotorOnFilms(self.rotor, w, dict(self.bearings),
                                            self.static_force, self.film_grid, **self.bushes,
-                                           start=self._nearest_equilibrium(w)))
+                                           start=self._nearest_equilibria(w)))
         if self.is_gas:
             return self.models[w]
         return FlexibleRotorSystem(self.models[w])
 
-    def _nearest_equilibrium(self, speed: float):
-        """The solved static equilibrium at the speed nearest ``speed`` [rad/s] (in ratio),
-        None before the first: the start of the next one (continuation over speed)."""
-        solved = [(abs(np.log(w / speed)), m.solved_equilibrium)
-                  for w, m in self.models.items() if m.solved_equilibrium is not None]
-        return min(solved, key=lambda p: p[0])[1] if solved else None
+    def _nearest_equilibria(self, speed: float) -> dict:
+        """Speed [rad/s] -> solved static equilibrium at the two speeds nearest ``speed``
+        (in ratio; fewer before two are solved): the start of the next one (continuation
+        over speed)."""
+        solved = sorted((abs(np.log(w / speed)), w) for w, m in self.models.items()
+                        if m.solved_equilibrium is not None)
+        return {w: self.models[w].solved_equilibrium for _, w in solved[:2]}
 
     @property
     def is_gas(self) -> bool:

@@ -78,7 +78,7 @@ def test_equilibrium_from_the_nearest_speed_is_the_one_found_cold():
     system.at(w0).films
     warm = system.at(w1).on_films
     cold = Study(design).flexible_system.at(w1).on_films
-    assert warm.start is system.at(w0).on_films.equilibrium() and cold.start is None
+    assert warm.start == {w0: system.at(w0).on_films.equilibrium()} and not cold.start
     a, b = warm.equilibrium(), cold.equilibrium()
     for j in a.position:
         np.testing.assert_allclose(a.position[j], b.position[j], rtol=1e-8)
