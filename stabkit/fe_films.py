@@ -523,11 +523,11 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
     nodes = model.bearing_nodes
     reactions = pinned_reactions(rotor, f_rotor, nodes)
     supports = model.supports(linear=False)
-    u, fb = (np.concatenate(p) for p in zip(*(
-        _journal_equilibrium(model, s, reactions[s.node]) for s in supports), strict=True))
+    u, fb, stiffness = zip(*(_journal_equilibrium(model, s, reactions[s.node])
+                             for s in supports), strict=True)
+    u, fb, Kf = np.concatenate(u), np.concatenate(fb), sla.block_diag(*stiffness)
     B = model.connectivity
     f = np.pad(f_rotor, (0, model.n_coordinates - n))
-    Kf = support_jacobians(supports)[0]
     q = np.linalg.solve(K + B @ Kf @ B.T, f + B @ (fb + Kf @ u))
     scale = max(np.abs(f).max(), 1.0)
     for it in range(1, 31):
@@ -588,9 +588,9 @@ def _predicted_position(model: RotorOnFilms, node: int) -> np.ndarray:
 
 
 def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
-                         ) -> tuple[np.ndarray, np.ndarray]:
-    """Journal position [m] at which its film alone carries the pinned-rotor reaction, and
-    the film force there [N].
+                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Journal position [m] at which its film alone carries the pinned-rotor reaction, the
+    film force [N] and the support's stiffness (:meth:`FilmSupport.jacobian`) [N/m] there.
 
     Newton on the support's film (:func:`~stabkit.film.incompressible.newton_journal`)
     from the position and cavitated set at :attr:`RotorOnFilms.start`, or from the film's
@@ -599,7 +599,7 @@ def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
     """
     b = model.bearings[support.node]
     if isinstance(b, FilmCoefficients) or not np.any(reaction):
-        return np.zeros(2), support.force(np.zeros(2), np.zeros(2))
+        return np.zeros(2), support.force(np.zeros(2), np.zeros(2)), support.jacobian()[0]
     c = b.geometry.clearance
     if not model.start:
         start = equilibrium(model.problems[support.node], -reaction).eccentricity
@@ -607,11 +607,14 @@ def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
         start = _predicted_position(model, support.node) / c
         support.start_from(model.start[_nearest(model)].solutions[support.node])
 
+    last = {}                             # the stiffness of the support's last film
+
     def evaluate(pos, previous):
         support.force(pos * c, np.zeros(2))
-        return support.solution, support.jacobian()[0]
+        last["K"] = support.jacobian()[0]
+        return support.solution, last["K"]
 
     e, sol, _, _ = newton_journal(evaluate, -reaction, start, b.geometry, 1e-10, 60)
     if support.solution is not sol:       # the last trial was not the one returned
-        support.force(e * c, np.zeros(2))
-    return e * c, support.solution.force
+        evaluate(e, sol)
+    return e * c, support.solution.force, last["K"]

@@ -18,6 +18,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg as sla
 
 from .campbell import CampbellDiagram
 from .errors import InputError, finite, shown
@@ -100,13 +101,14 @@ def fe_campbell(rotor: FERotor, speeds, bearings: Sequence[LinearBearing] | Call
                          "values [rad/s].")
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
         raise InputError(f"count must be a positive integer, got {shown(count)}.")
-    if callable(bearings):
-        modes = [fe_rotor_modes(rotor, speed, bearings(speed), pinned, clamped, count)
-                 for speed in w]
-    else:                               # the same matrices at every speed
-        m, free, bearing_nodes = rotor.supported(bearings, pinned, clamped)
-        modes = [structure_modes(rotor, speed, m.M, m.C + speed * m.G, m.K, free,
-                                 bearing_nodes, count=count) for speed in w]
+    with one_blas_thread():             # entered once for the loop
+        if callable(bearings):
+            modes = [fe_rotor_modes(rotor, speed, bearings(speed), pinned, clamped, count)
+                     for speed in w]
+        else:                           # the same matrices at every speed
+            m, free, bearing_nodes = rotor.supported(bearings, pinned, clamped)
+            modes = [structure_modes(rotor, speed, m.M, m.C + speed * m.G, m.K, free,
+                                     bearing_nodes, count=count) for speed in w]
     return FECampbell.from_modes(w, modes, count)
 
 
@@ -165,8 +167,9 @@ def _null_vector(M: np.ndarray, D: np.ndarray, K: np.ndarray, s: complex) -> np.
     steps of inverse iteration (s is exact to round-off, so each step multiplies the other
     modes' parts by |s - s_true| / |s_j - s|, far below round-off)."""
     Q = (s * s) * M + s * D + K
-    q = np.linalg.solve(Q, np.linspace(1.0, 2.0, Q.shape[0]))
-    q = np.linalg.solve(Q, q / np.abs(q).max())
+    lu = sla.lu_factor(Q, check_finite=False)
+    q = sla.lu_solve(lu, np.linspace(1.0, 2.0, Q.shape[0]), check_finite=False)
+    q = sla.lu_solve(lu, q / np.abs(q).max(), check_finite=False)
     return q / np.abs(q).max()
 
 
