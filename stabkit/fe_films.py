@@ -116,11 +116,11 @@ class FilmSupport:
         self.solution = sol
         return sol.force
 
-    def start_from(self, solution: FilmSolution) -> None:
-        """Start the next solve's active-set iteration from the cavitated set of another
-        solution of this film (e.g. at a neighbouring speed); the film solved is the same
-        from any start."""
-        self._active = solution.cavitated.ravel()
+    def start_from(self, cavitated: np.ndarray) -> None:
+        """Start the next solve's active-set iteration from the cavitated cells
+        (n_theta, n_z) of another solution of this film (e.g. at a neighbouring speed); the
+        film solved is the same from any start."""
+        self._active = np.asarray(cavitated, dtype=bool).ravel()
 
     def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) [N/m, N s/m] at the last state of :meth:`force` (derivatives of that
@@ -214,9 +214,8 @@ class StaticEquilibrium:
     bush_position : dict int -> ndarray (2,)
         Position (x, y) of the floating bush at each bearing node on a support [m]; the
         journal's position in its film (:attr:`position`) is relative to it.
-    solutions : dict int -> FilmSolution
-        The film of each oil bearing at the equilibrium (pressure, cavitated set; not in
-        :meth:`to_dict`).
+    cavitated : dict int -> ndarray (n_theta, n_z) of bool
+        The cavitated cells of each oil film at the equilibrium (not in :meth:`to_dict`).
     """
 
     deflection: np.ndarray
@@ -227,7 +226,7 @@ class StaticEquilibrium:
     iterations: int
     residual: float
     bush_position: dict = field(default_factory=dict)
-    solutions: dict = field(default_factory=dict)
+    cavitated: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         """Plain-Python form (SI units) for JSON."""
@@ -541,7 +540,7 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
     else:
         raise ConvergenceError("static equilibrium of the rotor in its films did not "
                                "converge", res, 30, q)
-    films, ecc, pos, force, solutions = {}, {}, {}, {}, {}
+    films, ecc, pos, force, cavitated = {}, {}, {}, {}, {}
     for k, (j, s) in enumerate(zip(nodes, supports, strict=True)):
         pos[j], force[j] = u[2 * k:2 * k + 2].copy(), fb[2 * k:2 * k + 2].copy()
         b = model.bearings[j]
@@ -550,12 +549,12 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
             continue
         ecc[j] = pos[j] / b.geometry.clearance
         # the support's last film is the one at the final position
-        solutions[j] = s.solution
+        cavitated[j] = s.solution.cavitated
         Kj, Cj = s.solution.state.perturbation(boundary=False)
         films[j] = FilmCoefficients(Kj, Cj, speed=model.speed)
     bush = {j: q[model.bush_dofs(j)].copy() for j in model.bushes}
     return StaticEquilibrium(q[:n].reshape(-1, 4), pos, ecc, force, films, it - 1, res,
-                             bush, solutions)
+                             bush, cavitated)
 
 
 def _static_forces(supports, u: np.ndarray) -> np.ndarray:
@@ -605,7 +604,7 @@ def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
         start = equilibrium(model.problems[support.node], -reaction).eccentricity
     else:
         start = _predicted_position(model, support.node) / c
-        support.start_from(model.start[_nearest(model)].solutions[support.node])
+        support.start_from(model.start[_nearest(model)].cavitated[support.node])
 
     last = {}                             # the stiffness of the support's last film
 
