@@ -92,9 +92,10 @@ class FlexibleRotorSystem:
         parts = [{j: b[k] for j, b in bushes.items()} if bushes else None for k in range(3)]
         return fe_rotor_bearing_model(self.rotor, self.speed, self.films, *parts)
 
-    def modes(self) -> FEModes:
-        """The modes of the linear model (:func:`~stabkit.fe_modes.modes_on_films`)."""
-        return modes_on_films(self.on_films)
+    def modes(self, count: int | None = None) -> FEModes:
+        """The modes of the linear model (:func:`~stabkit.fe_modes.modes_on_films`; only
+        the ``count`` oscillating ones of lowest natural frequency when given)."""
+        return modes_on_films(self.on_films, count)
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,10 +144,11 @@ class RotorOnGasFilms:
         blocks (:func:`~stabkit.models.fe_rotor_bearing_model`)."""
         return fe_rotor_bearing_model(self.rotor, self.speed, self.impedances, **self.bushes)
 
-    def modes(self) -> FEModes:
-        """The modes of the model (:func:`~stabkit.fe_modes.state_space_modes`)."""
+    def modes(self, count: int | None = None) -> FEModes:
+        """The modes of the model (:func:`~stabkit.fe_modes.state_space_modes`; only the
+        ``count`` oscillating ones of lowest natural frequency when given)."""
         return state_space_modes(self.rotor, self.speed, self.model(),
-                                 tuple(sorted(self.impedances)))
+                                 tuple(sorted(self.impedances)), count)
 
 
 @dataclass(eq=False)
@@ -176,7 +178,8 @@ class FlexibleSpeedSystem:
         model holds at every frequency).
     models : dict
         Speed [rad/s] -> RotorOnFilms on ``film_grid`` (the cache; its static
-        equilibrium is solved when first asked for), or RotorOnGasFilms for gas films.
+        equilibrium is solved when first asked for, from those solved at the nearest
+        speeds), or RotorOnGasFilms for gas films.
     """
 
     rotor: FERotor
@@ -212,10 +215,19 @@ class FlexibleSpeedSystem:
         if w not in self.models:
             self.models[w] = (self._on_gas_films(w) if self.is_gas else
                               RotorOnFilms(self.rotor, w, dict(self.bearings),
-                                           self.static_force, self.film_grid, **self.bushes))
+                                           self.static_force, self.film_grid, **self.bushes,
+                                           start=self._nearest_equilibria(w)))
         if self.is_gas:
             return self.models[w]
         return FlexibleRotorSystem(self.models[w])
+
+    def _nearest_equilibria(self, speed: float) -> dict:
+        """Speed [rad/s] -> solved static equilibrium at the two speeds nearest ``speed``
+        (in ratio; fewer before two are solved): the start of the next one (continuation
+        over speed)."""
+        solved = sorted((abs(np.log(w / speed)), w) for w, m in self.models.items()
+                        if m.solved_equilibrium is not None)
+        return {w: self.models[w].solved_equilibrium for _, w in solved[:2]}
 
     @property
     def is_gas(self) -> bool:
@@ -404,8 +416,8 @@ def flexible_stability(system: FlexibleSpeedSystem, design_speed: float, speed_r
         speeds = np.unique(np.concatenate([np.linspace(lo, hi, int(campbell_points)),
                                            extra]))
         campbell = FECampbell.from_modes(
-            speeds, [system.at(s).modes() for s in progress(speeds, "films over speed")],
-            count)
+            speeds, [system.at(s).modes(count)
+                     for s in progress(speeds, "films over speed")], count)
         modes = system.at(w).modes()
     return FlexibleStability(w, (lo, hi), onset, modes, campbell, system,
                              time.perf_counter() - t0)
