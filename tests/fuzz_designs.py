@@ -49,7 +49,10 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-from stabkit import cli, commands, report  # noqa: F401  (loaded before the children fork)
+from stabkit import cli, commands, report
+
+#: Modules loaded here, before the children fork, so that no case pays for their import.
+PRELOADED = (commands, report)
 
 EXAMPLES = ("spindle_film_given", "oil_two_axial_groove", "rule_violation", "spindle")
 COMMANDS = (["check"], ["check", "--format", "json"], ["check", "--format", "junit"],
