@@ -79,112 +79,17 @@ class RationalImpedance:
 
 
 def _design(nu: np.ndarray, poles: np.ndarray) -> np.ndarray:
-    """Columns 1 and s/(s + p_k) at s = i nu, real and imaginary parts stacked: (2m, n + 1)."""
+    """Columns 1 and s/(s + p_k) at s = i nu."""
     s = 1j * nu[:, None]
-    M = np.hstack([np.ones((nu.size, 1)), s / (s + poles[None, :])])
-    return np.vstack([M.real, M.imag])
-
-
-def _stacked(Z: np.ndarray) -> np.ndarray:
-    """Real and imaginary parts of the (m, 2, 2) data stacked as (2m, 4)."""
-    m = Z.shape[0]
-    return np.concatenate([Z.real.reshape(m, 4), Z.imag.reshape(m, 4)])
+    return np.hstack([np.ones((nu.size, 1)), s / (s + poles[None, :])])
 
 
 def _residues(nu: np.ndarray, Z: np.ndarray, poles: np.ndarray) -> np.ndarray:
     """Least-squares residues (n + 1, 2, 2) for given rates (variable projection)."""
-    coef = np.linalg.lstsq(_design(nu, poles), _stacked(Z), rcond=None)[0]
-    return coef.reshape(poles.size + 1, 2, 2)
-
-
-class _Projection:
-    """The variable-projection residual of the fit in the log rates and its Jacobian.
-
-    For rates p = exp(theta) the residues are the linear least-squares solution
-    c = M^+ b of the stacked design matrix M(theta) and data b, and the residual is
-    r = M c - b, scaled by 1/scale. Its exact derivative (Golub and Pereyra) is, for each
-    rate, P_perp D_k c - (M^+)^T D_k^T (M c - b) with D_k = dM/dtheta_k, which has one
-    nonzero column -p_k s/(s + p_k)^2. Both come from one SVD of M, kept for the last
-    theta asked for (the optimiser asks for the residual, then the Jacobian, at the same
-    point).
-    """
-
-    def __init__(self, nu: np.ndarray, Z: np.ndarray, scale: float) -> None:
-        self.nu = nu
-        self.b = _stacked(Z)
-        self.scale = scale
-        self._theta = None
-
-    def _at(self, theta: np.ndarray) -> None:
-        if self._theta is not None and np.array_equal(theta, self._theta):
-            return
-        p = np.exp(theta)
-        M = _design(self.nu, p)
-        U, sv, Vt = np.linalg.svd(M, full_matrices=False)
-        keep = sv > np.finfo(float).eps * max(M.shape) * sv[0]       # as lstsq's rcond
-        U, sv, Vt = U[:, keep], sv[keep], Vt[keep]
-        self.U = U
-        self.pinv_t = (U / sv) @ Vt                                   # (M^+)^T, (2m, n + 1)
-        self.coef = self.pinv_t.T @ self.b
-        self.r = M @ self.coef - self.b
-        s = 1j * self.nu[:, None]
-        d = -p * s / (s + p) ** 2
-        self.D = np.vstack([d.real, d.imag])                          # dM/dtheta, (2m, n)
-        self._theta = theta.copy()
-
-    def residual(self, theta: np.ndarray) -> np.ndarray:
-        """Scaled residual (M c - b) / scale, flattened [-]."""
-        self._at(theta)
-        return self.r.ravel() / self.scale
-
-    def jacobian(self, theta: np.ndarray) -> np.ndarray:
-        """d residual / d theta, (8m, n) [-]."""
-        self._at(theta)
-        D = self.D
-        perp = D - self.U @ (self.U.T @ D)                            # P_perp D_k
-        first = perp[:, None, :] * self.coef[1:].T[None, :, :]       # (2m, 4, n)
-        second = self.pinv_t[:, None, 1:] * (D.T @ self.r).T[None, :, :]
-        return (first - second).reshape(-1, D.shape[1]) / self.scale
-
-
-def _minimise(fit: _Projection, theta: np.ndarray, lower: float, upper: float,
-              xtol: float = 1e-10, ftol: float = 1e-12, max_iter: int = 200) -> np.ndarray:
-    """Levenberg-Marquardt in the log rates within [lower, upper] (a rate at a bound whose
-    gradient points out of the box stays there for that step).
-
-    Stops when a step moves theta by less than ``xtol`` (relative) or lowers the cost by
-    less than ``ftol`` (relative), or when no damping gives a lower cost [-].
-    """
-    r = fit.residual(theta)
-    cost = r @ r
-    damping = 1e-3
-    for _ in range(max_iter):
-        J = fit.jacobian(theta)
-        g = J.T @ r
-        free = ~(((theta <= lower) & (g > 0)) | ((theta >= upper) & (g < 0)))
-        if not free.any():
-            break
-        Jf = J[:, free]
-        A = Jf.T @ Jf
-        diag = np.maximum(np.diag(A), np.finfo(float).tiny)
-        while damping < 1e16:
-            step = np.zeros_like(theta)
-            step[free] = np.linalg.solve(A + damping * np.diag(diag), -g[free])
-            trial = np.clip(theta + step, lower, upper)
-            r_trial = fit.residual(trial)
-            cost_trial = r_trial @ r_trial
-            if cost_trial < cost:
-                break
-            damping *= 4.0
-        else:
-            break
-        damping = max(damping / 3.0, 1e-12)
-        moved = np.linalg.norm(trial - theta) <= xtol * (xtol + np.linalg.norm(theta))
-        flat = cost - cost_trial <= ftol * cost
-        theta, r, cost = trial, r_trial, cost_trial
-        if moved or flat:
-            break
-    return theta
+    M = _design(nu, poles)
+    Ms = np.vstack([M.real, M.imag])
+    rhs = np.concatenate([Z.real.reshape(nu.size, 4), Z.imag.reshape(nu.size, 4)])
+    return np.linalg.lstsq(Ms, rhs, rcond=None)[0].reshape(poles.size + 1, 2, 2)
 
 
 def _model(nu, Z, poles, scale) -> RationalImpedance:
@@ -198,13 +103,10 @@ def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalIm
     """Fit Z(nu) by the rational model, adding elements until the error is below ``tol``.
 
     For each number of elements the rates start log-spaced over the positive frequencies
-    and are then optimised (Levenberg-Marquardt in log p on the residual of the linear
-    least-squares residues, variable projection, with its exact Jacobian); an optimum whose
-    rates merge (within 5 %) is set aside, since its residues would only cancel (an
-    ill-conditioned model), and the optimisation is then repeated by an interior
-    trust-region method (``scipy.optimize.least_squares``), which keeps the rates inside
-    their bounds and so often apart. The log-spaced rates themselves stay a candidate. The
-    best candidate is kept.
+    and are then optimised (Gauss-Newton in log p on the residual of the linear
+    least-squares residues: variable projection); an optimum whose rates merge (within 5 %)
+    is set aside, since its residues would only cancel (an ill-conditioned model), and the
+    log-spaced rates themselves stay a candidate. The best candidate is kept.
 
     Parameters
     ----------
@@ -236,12 +138,10 @@ def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalIm
     scale = np.abs(Z).max()
     lo, hi = np.log(pos.min()), np.log(pos.max())
 
-    fit = _Projection(nu, Z, scale)
-    bounds = (lo - 2, hi + 2)
-
-    def unmerged(theta):
-        poles = np.sort(np.exp(theta))
-        return poles if n == 1 or np.min(poles[1:] / poles[:-1]) >= 1.05 else None
+    def residual(logp):
+        coef = _residues(nu, Z, np.exp(logp))
+        err = RationalImpedance(coef[0], coef[1:], np.exp(logp), nu, 0.0)(nu) - Z
+        return np.concatenate([err.real.ravel(), err.imag.ravel()]) / scale
 
     best = _model(nu, Z, np.zeros(0), scale)
     for n in range(1, max_elements + 1):
@@ -249,12 +149,11 @@ def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalIm
             break
         start = np.linspace(lo, hi, n + 2)[1:-1]
         candidates = [_model(nu, Z, np.exp(start), scale)]      # log-spaced rates
-        poles = unmerged(_minimise(fit, start, *bounds))
-        if poles is None:       # merging rates only cancel each other: try the interior
-            poles = unmerged(least_squares(fit.residual, start, jac=fit.jacobian,
-                                           bounds=bounds, xtol=1e-10, ftol=1e-12).x)
-        if poles is not None:
-            candidates.append(_model(nu, Z, poles, scale))
+        opt = least_squares(residual, start, bounds=(lo - 2, hi + 2), x_scale=1.0,
+                            xtol=1e-10, ftol=1e-12)
+        poles = np.sort(np.exp(opt.x))
+        if n == 1 or np.min(poles[1:] / poles[:-1]) >= 1.05:    # merging rates only
+            candidates.append(_model(nu, Z, poles, scale))     # cancel each other
         for model in candidates:
             if model.fit_error < best.fit_error:
                 best = model
