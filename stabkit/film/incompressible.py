@@ -191,6 +191,7 @@ class _Grid:
     inner: np.ndarray            # faces between two cells
     dir_faces: np.ndarray        # faces to a fixed pressure
     dir_cell: np.ndarray         # the cell of each of those
+    dir_mask: np.ndarray         # 1.0 at the faces to a fixed pressure, 0.0 elsewhere
     dist_z: np.ndarray           # axial distances between centres, the last to the end
     h_face: np.ndarray
     h_cell: np.ndarray
@@ -227,7 +228,8 @@ class _Grid:
                              np.outer(int_sin, m.dzeta).ravel()], axis=1)
         dH_face = -np.stack([np.cos(m.face_theta), np.sin(m.face_theta)])
         return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
-                   inner_faces, dir_faces, dir_cell, dist_z, h_face,
+                   inner_faces, dir_faces, dir_cell, (~inner).astype(float), dist_z,
+                   h_face,
                    geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0), dH_face,
                    -np.stack([np.cos(m.theta), np.sin(m.theta)]),
                    dH_face[:, m.east] - dH_face[:, m.west], weights)
@@ -255,13 +257,10 @@ class _Operator:
         # to the bearing end
         self.g_t = (self.a_f / m.face_distance)[:, None] * dz[None, :]
         self.g_z = (self.a_c * dth)[:, None] / grid.dist_z[None, :]
-        fl, fr, inner = m.face_left, m.face_right, grid.inner
-        diag = np.zeros((m.n_theta, m.n_z))
-        gi = self.g_t[inner]
-        diag[fl[inner]] += gi           # a cell has one east and one west face, so the
-        diag[fr[inner]] += gi           # indices over the inner faces are unique
+        # every cell has one west and one east face, each inner or to a fixed pressure
+        diag = self.g_t[m.east] + self.g_t[m.west]
+        gi = self.g_t[grid.inner]
         self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
-        np.add.at(diag, self.dir_cell, self.g_t[self.dir_faces])
         gz = self.g_z
         diag[:, :-1] += gz[:, :-1]
         diag[:, 1:] += gz[:, :-1]
@@ -276,10 +275,11 @@ class _Operator:
         """b of M P = b for dimensionless journal velocity (dX/dtau, dY/dtau)."""
         m = self.mesh
         b = -self.couette * (self.Hf[m.east] - self.Hf[m.west])[:, None] * m.dzeta[None, :]
-        b = b + 2 * self._squeeze(vx, vy)
-        fixed = np.zeros_like(b)
-        np.add.at(fixed, self.dir_cell, self.g_t[self.dir_faces]
-                  * self.P_fixed[self.dir_faces][:, None])
+        if vx or vy:
+            b = b + 2 * self._squeeze(vx, vy)
+        # the fixed pressures through a cell's west and east faces (zero at inner faces)
+        fixed = self.g_t * (self.P_fixed * self.grid.dir_mask)[:, None]
+        fixed = fixed[m.east] + fixed[m.west]
         fixed[:, -1] += self.g_z[:, -1] * self.P_end
         return (b + fixed).ravel()
 
