@@ -1083,7 +1083,8 @@ def _no_equilibrium(force: np.ndarray, load: np.ndarray, eps: float, wall: float
 
 def _transfer(cavitated: np.ndarray, src: Mesh, mesh: Mesh) -> np.ndarray:
     """A cavitated set on the grid src carried over to another grid (nearest cell)."""
-    dt = np.abs((mesh.theta[:, None] - src.theta[None, :] + np.pi) % (2 * np.pi) - np.pi)
+    dt = np.abs(mesh.theta[:, None] - src.theta[None, :])     # both span one turn
+    dt = np.minimum(dt, 2 * np.pi - dt)
     it = np.argmin(dt, axis=1)
     iz = np.argmin(np.abs(mesh.zeta[:, None] - src.zeta[None, :]), axis=1)
     return cavitated.reshape(src.n_theta, src.n_z)[np.ix_(it, iz)].ravel()
