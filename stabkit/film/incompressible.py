@@ -192,6 +192,8 @@ class _Grid:
     dir_faces: np.ndarray        # faces to a fixed pressure
     dir_cell: np.ndarray         # the cell of each of those
     dir_mask: np.ndarray         # 1.0 at the faces to a fixed pressure, 0.0 elsewhere
+    sides: np.ndarray            # (2, n_faces): the cell before and after each face, or
+                                 # n_theta + k for the k-th face's fixed-pressure side
     dist_z: np.ndarray           # axial distances between centres, the last to the end
     h_face: np.ndarray
     h_cell: np.ndarray
@@ -212,6 +214,9 @@ class _Grid:
         inner = (fl >= 0) & (fr >= 0)
         dir_faces = np.flatnonzero(~inner)
         dir_cell = np.where(fl[~inner] >= 0, fl[~inner], fr[~inner])
+        fixed_side = np.zeros(fl.size, dtype=int)
+        fixed_side[dir_faces] = m.n_theta + np.arange(dir_faces.size)
+        sides = np.stack([np.where(fl >= 0, fl, fixed_side), np.where(fr >= 0, fr, fixed_side)])
         nz = m.n_z
         dist_z = np.empty(nz)
         dist_z[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
@@ -228,7 +233,7 @@ class _Grid:
                              np.outer(int_sin, m.dzeta).ravel()], axis=1)
         dH_face = -np.stack([np.cos(m.face_theta), np.sin(m.face_theta)])
         return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
-                   inner_faces, dir_faces, dir_cell, (~inner).astype(float), dist_z,
+                   inner_faces, dir_faces, dir_cell, (~inner).astype(float), sides, dist_z,
                    h_face,
                    geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0), dH_face,
                    -np.stack([np.cos(m.theta), np.sin(m.theta)]),
@@ -746,32 +751,29 @@ class _State:
         """
         op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
         P = self.P.reshape(m.n_theta, m.n_z)
-        inner = grid.inner
-        fl, fr = m.face_left[inner], m.face_right[inner]
         # d/dX and d/dY of b - M P (axis 0 the direction)
         r = -pr.couette * grid.dH_across[:, :, None] * m.dzeta
         dgt = (op.da_f * grid.dH_face / m.face_distance)[:, :, None] * m.dzeta
         dgz = (op.da_c * grid.dH_cell * m.dtheta)[:, :, None] / grid.dist_z
-        dgt_inner, dgz_inner = dgt[:, inner], dgz[:, :, :-1]
+        dgz_inner = dgz[:, :, :-1]
         if boundary:
-            ratio, ratio_z = self._boundary_ratios()
-            dgt_inner, dgz_inner = dgt_inner * ratio[inner], dgz_inner * ratio_z
-        # flux change through inner faces: dg (P_right - P_left) into left, out of right
-        dflux = dgt_inner * (P[fr] - P[fl])
-        r[:, fl] += dflux
-        r[:, fr] -= dflux
-        Pd = op.P_fixed[op.dir_faces][:, None]
-        np.add.at(r, (slice(None), op.dir_cell), dgt[:, op.dir_faces] * (Pd - P[op.dir_cell]))
+            ratio, ratio_z = self._boundary_ratios()       # 1 at the fixed-pressure faces
+            dgt, dgz_inner = dgt * ratio, dgz_inner * ratio_z
+        # flux change through each face, dg (P_after - P_before): into the cell before it
+        # (whose east face it is), out of the cell after it (whose west face it is)
+        sides = np.empty((m.n_theta + op.dir_faces.size, m.n_z))
+        sides[:m.n_theta] = P
+        sides[m.n_theta:] = op.P_fixed[op.dir_faces][:, None]
+        dflux = dgt * (sides[grid.sides[1]] - sides[grid.sides[0]])
+        r += dflux[:, m.east] - dflux[:, m.west]
         dz_flux = dgz_inner * (P[:, 1:] - P[:, :-1])
         r[:, :, :-1] += dz_flux
         r[:, :, 1:] -= dz_flux
         r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
         solver = self.solver
         if boundary:
-            extra = np.zeros((m.n_theta, m.n_z))
-            g_extra = op.g_t[inner] * (ratio[inner] - 1.0)
-            extra[fl] += g_extra
-            extra[fr] += g_extra
+            g_extra = op.g_t * (ratio - 1.0)                 # 0 at the fixed-pressure faces
+            extra = g_extra[m.east] + g_extra[m.west]
             gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
             extra[:, :-1] += gz_extra
             extra[:, 1:] += gz_extra
