@@ -578,12 +578,16 @@ class _Solver:
     cho: np.ndarray
 
     def solve(self, b: np.ndarray) -> np.ndarray:
+        """M^-1 b for b of shape (n,) or (n, k) (one column at a time: LAPACK's banded
+        solve of several columns is slower than as many solves of one)."""
         x = np.zeros(b.shape)
         if self.kept.size:
-            rhs = b[self.kept] if b.ndim == 1 else b.T[:, self.kept].T    # Fortran order
             with one_blas_thread():
-                y, _ = _DPBTRS(self.cho, rhs, lower=1)
-            x[self.kept] = y
+                if b.ndim == 1:
+                    x[self.kept] = _DPBTRS(self.cho, b[self.kept], lower=1)[0]
+                else:
+                    for j in range(b.shape[1]):
+                        x[self.kept, j] = _DPBTRS(self.cho, b[self.kept, j], lower=1)[0]
         return x
 
 
