@@ -814,8 +814,8 @@ def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndar
     cavitated cell; rows: where the boundary lies.
     """
     out = np.ones(rows.shape)
-    near, far, spacing, delta = (np.broadcast_to(x, rows.shape)[rows]
-                                 for x in (near, far, spacing, delta))
+    zero = np.zeros(rows.shape)         # broadcasts each to the shape of rows
+    near, far, spacing, delta = ((x + zero)[rows] for x in (near, far, spacing, delta))
     with np.errstate(divide="ignore", invalid="ignore"):
         d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
                                                       - np.sqrt(np.maximum(near, 0)))
