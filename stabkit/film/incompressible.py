@@ -191,6 +191,9 @@ class _Grid:
     inner: np.ndarray            # faces between two cells
     dir_faces: np.ndarray        # faces to a fixed pressure
     dir_cell: np.ndarray         # the cell of each of those
+    dir_mask: np.ndarray         # 1.0 at the faces to a fixed pressure, 0.0 elsewhere
+    sides: np.ndarray            # (2, n_faces): the cell before and after each face, or
+                                 # n_theta + k for the k-th face's fixed-pressure side
     dist_z: np.ndarray           # axial distances between centres, the last to the end
     h_face: np.ndarray
     h_cell: np.ndarray
@@ -211,6 +214,9 @@ class _Grid:
         inner = (fl >= 0) & (fr >= 0)
         dir_faces = np.flatnonzero(~inner)
         dir_cell = np.where(fl[~inner] >= 0, fl[~inner], fr[~inner])
+        fixed_side = np.zeros(fl.size, dtype=int)
+        fixed_side[dir_faces] = m.n_theta + np.arange(dir_faces.size)
+        sides = np.stack([np.where(fl >= 0, fl, fixed_side), np.where(fr >= 0, fr, fixed_side)])
         nz = m.n_z
         dist_z = np.empty(nz)
         dist_z[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
@@ -227,7 +233,8 @@ class _Grid:
                              np.outer(int_sin, m.dzeta).ravel()], axis=1)
         dH_face = -np.stack([np.cos(m.face_theta), np.sin(m.face_theta)])
         return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
-                   inner_faces, dir_faces, dir_cell, dist_z, h_face,
+                   inner_faces, dir_faces, dir_cell, (~inner).astype(float), sides, dist_z,
+                   h_face,
                    geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0), dH_face,
                    -np.stack([np.cos(m.theta), np.sin(m.theta)]),
                    dH_face[:, m.east] - dH_face[:, m.west], weights)
@@ -255,13 +262,10 @@ class _Operator:
         # to the bearing end
         self.g_t = (self.a_f / m.face_distance)[:, None] * dz[None, :]
         self.g_z = (self.a_c * dth)[:, None] / grid.dist_z[None, :]
-        fl, fr, inner = m.face_left, m.face_right, grid.inner
-        diag = np.zeros((m.n_theta, m.n_z))
-        gi = self.g_t[inner]
-        diag[fl[inner]] += gi           # a cell has one east and one west face, so the
-        diag[fr[inner]] += gi           # indices over the inner faces are unique
+        # every cell has one west and one east face, each inner or to a fixed pressure
+        diag = self.g_t[m.east] + self.g_t[m.west]
+        gi = self.g_t[grid.inner]
         self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
-        np.add.at(diag, self.dir_cell, self.g_t[self.dir_faces])
         gz = self.g_z
         diag[:, :-1] += gz[:, :-1]
         diag[:, 1:] += gz[:, :-1]
@@ -276,10 +280,11 @@ class _Operator:
         """b of M P = b for dimensionless journal velocity (dX/dtau, dY/dtau)."""
         m = self.mesh
         b = -self.couette * (self.Hf[m.east] - self.Hf[m.west])[:, None] * m.dzeta[None, :]
-        b = b + 2 * self._squeeze(vx, vy)
-        fixed = np.zeros_like(b)
-        np.add.at(fixed, self.dir_cell, self.g_t[self.dir_faces]
-                  * self.P_fixed[self.dir_faces][:, None])
+        if vx or vy:
+            b = b + 2 * self._squeeze(vx, vy)
+        # the fixed pressures through a cell's west and east faces (zero at inner faces)
+        fixed = self.g_t * (self.P_fixed * self.grid.dir_mask)[:, None]
+        fixed = fixed[m.east] + fixed[m.west]
         fixed[:, -1] += self.g_z[:, -1] * self.P_end
         return (b + fixed).ravel()
 
@@ -573,12 +578,16 @@ class _Solver:
     cho: np.ndarray
 
     def solve(self, b: np.ndarray) -> np.ndarray:
+        """M^-1 b for b of shape (n,) or (n, k) (one column at a time: LAPACK's banded
+        solve of several columns is slower than as many solves of one)."""
         x = np.zeros(b.shape)
         if self.kept.size:
-            rhs = b[self.kept] if b.ndim == 1 else b.T[:, self.kept].T    # Fortran order
             with one_blas_thread():
-                y, _ = _DPBTRS(self.cho, rhs, lower=1)
-            x[self.kept] = y
+                if b.ndim == 1:
+                    x[self.kept] = _DPBTRS(self.cho, b[self.kept], lower=1)[0]
+                else:
+                    for j in range(b.shape[1]):
+                        x[self.kept, j] = _DPBTRS(self.cho, b[self.kept, j], lower=1)[0]
         return x
 
 
@@ -746,32 +755,29 @@ class _State:
         """
         op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
         P = self.P.reshape(m.n_theta, m.n_z)
-        inner = grid.inner
-        fl, fr = m.face_left[inner], m.face_right[inner]
         # d/dX and d/dY of b - M P (axis 0 the direction)
         r = -pr.couette * grid.dH_across[:, :, None] * m.dzeta
         dgt = (op.da_f * grid.dH_face / m.face_distance)[:, :, None] * m.dzeta
         dgz = (op.da_c * grid.dH_cell * m.dtheta)[:, :, None] / grid.dist_z
-        dgt_inner, dgz_inner = dgt[:, inner], dgz[:, :, :-1]
+        dgz_inner = dgz[:, :, :-1]
         if boundary:
-            ratio, ratio_z = self._boundary_ratios()
-            dgt_inner, dgz_inner = dgt_inner * ratio[inner], dgz_inner * ratio_z
-        # flux change through inner faces: dg (P_right - P_left) into left, out of right
-        dflux = dgt_inner * (P[fr] - P[fl])
-        r[:, fl] += dflux
-        r[:, fr] -= dflux
-        Pd = op.P_fixed[op.dir_faces][:, None]
-        np.add.at(r, (slice(None), op.dir_cell), dgt[:, op.dir_faces] * (Pd - P[op.dir_cell]))
+            ratio, ratio_z = self._boundary_ratios()       # 1 at the fixed-pressure faces
+            dgt, dgz_inner = dgt * ratio, dgz_inner * ratio_z
+        # flux change through each face, dg (P_after - P_before): into the cell before it
+        # (whose east face it is), out of the cell after it (whose west face it is)
+        sides = np.empty((m.n_theta + op.dir_faces.size, m.n_z))
+        sides[:m.n_theta] = P
+        sides[m.n_theta:] = op.P_fixed[op.dir_faces][:, None]
+        dflux = dgt * (sides[grid.sides[1]] - sides[grid.sides[0]])
+        r += dflux[:, m.east] - dflux[:, m.west]
         dz_flux = dgz_inner * (P[:, 1:] - P[:, :-1])
         r[:, :, :-1] += dz_flux
         r[:, :, 1:] -= dz_flux
         r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
         solver = self.solver
         if boundary:
-            extra = np.zeros((m.n_theta, m.n_z))
-            g_extra = op.g_t[inner] * (ratio[inner] - 1.0)
-            extra[fl] += g_extra
-            extra[fr] += g_extra
+            g_extra = op.g_t * (ratio - 1.0)                 # 0 at the fixed-pressure faces
+            extra = g_extra[m.east] + g_extra[m.west]
             gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
             extra[:, :-1] += gz_extra
             extra[:, 1:] += gz_extra
@@ -808,8 +814,8 @@ def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndar
     cavitated cell; rows: where the boundary lies.
     """
     out = np.ones(rows.shape)
-    near, far, spacing, delta = (np.broadcast_to(x, rows.shape)[rows]
-                                 for x in (near, far, spacing, delta))
+    zero = np.zeros(rows.shape)         # broadcasts each to the shape of rows
+    near, far, spacing, delta = ((x + zero)[rows] for x in (near, far, spacing, delta))
     with np.errstate(divide="ignore", invalid="ignore"):
         d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
                                                       - np.sqrt(np.maximum(near, 0)))
@@ -1083,7 +1089,8 @@ def _no_equilibrium(force: np.ndarray, load: np.ndarray, eps: float, wall: float
 
 def _transfer(cavitated: np.ndarray, src: Mesh, mesh: Mesh) -> np.ndarray:
     """A cavitated set on the grid src carried over to another grid (nearest cell)."""
-    dt = np.abs((mesh.theta[:, None] - src.theta[None, :] + np.pi) % (2 * np.pi) - np.pi)
+    dt = np.abs(mesh.theta[:, None] - src.theta[None, :])     # both span one turn
+    dt = np.minimum(dt, 2 * np.pi - dt)
     it = np.argmin(dt, axis=1)
     iz = np.argmin(np.abs(mesh.zeta[:, None] - src.zeta[None, :]), axis=1)
     return cavitated.reshape(src.n_theta, src.n_z)[np.ix_(it, iz)].ravel()
