@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from bench_map import time_loop_per_point
+from bench_map import calibration_line
 from stabkit import BearingGeometry, JournalBearing, Oil
 
 CASE = dict(D=0.1, L=0.05, c=100e-6, mu=0.02, rpm=3000.0, load=2500.0, groove_deg=20.0)
@@ -83,10 +83,8 @@ def main() -> None:
     ref = summary(fine.eccentricity_ratio, np.degrees(fine.attitude_angle), fine.K, fine.C)
     ours = summary(eq.eccentricity_ratio, np.degrees(eq.attitude_angle), eq.K, eq.C)
     t_ours = statistics.median(times)
-    calibration = statistics.median(time_loop_per_point())
     print("two-axial-groove bearing, L/D = 1/2, S = 0.5; reference: stabkit on 576 x 48")
-    print(f"  calibration: python-control loop {calibration * 1e3:.2f} ms per point "
-          "(idle machine about 2.65 ms)")
+    print(f"  {calibration_line()}")
     print(f"  stabkit default grid: {t_ours * 1e3:7.2f} ms median of {args.repeats} "
           f"(target <= 5 ms); eps {ours['eps']:.4f}, attitude {ours['attitude_deg']:.2f} deg")
     print(f"    errors: {json.dumps({k: round(v, 5) for k, v in errors(ours, ref).items()})}")

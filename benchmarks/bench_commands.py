@@ -30,7 +30,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from bench_map import time_loop_per_point
+from bench_map import calibration_line
 
 HERE = Path(__file__).resolve().parent
 
@@ -58,10 +58,9 @@ def main() -> None:
     tree = args.tree.resolve()
     examples = tree / "stabkit" / "examples"
     py, cli = sys.executable, [sys.executable, "-m", "stabkit.cli", "--quiet"]
-    calibration = statistics.median(time_loop_per_point(100))
-    print(f"stabkit commands, process wall time (median of {args.repeats}); tree {tree}")
-    print(f"  calibration: python-control loop {calibration * 1e3:.2f} ms per point "
-          f"(about 2.65 ms on an idle machine)")
+    where = "" if tree == HERE.parent else f"; tree {tree}"
+    print(f"stabkit commands, process wall time (median of {args.repeats}){where}")
+    print(f"  {calibration_line(100)}")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
         rows = [

@@ -23,7 +23,7 @@ import time
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from bench_map import time_loop_per_point
+from bench_map import calibration_line
 
 from stabkit import FilmCoefficients
 from stabkit.design import load_design
@@ -78,8 +78,7 @@ def main() -> None:
           f"192 x 12 grid at {len(flex.system.models)} speeds, threshold and 27-speed "
           f"Campbell): {t:6.2f} s; onset {flex.threshold.speed * 30 / np.pi:,.0f} rpm, "
           f"critical speeds {(flex.critical_speeds / 2 / np.pi).round(2)} Hz")
-    print(f"calibration: python-control loop "
-          f"{statistics.median(time_loop_per_point()) * 1e3:.2f} ms per point")
+    print(calibration_line())
 
 
 if __name__ == "__main__":

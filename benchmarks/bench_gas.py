@@ -15,6 +15,8 @@ import time
 
 import numpy as np
 
+from bench_map import calibration_line
+
 from stabkit import BearingGeometry, JournalBearing
 from stabkit.fluids import Gas
 
@@ -56,3 +58,4 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+    print(calibration_line())

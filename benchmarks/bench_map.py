@@ -46,6 +46,14 @@ def time_loop_per_point(samples: int = 300) -> list[float]:
     return times
 
 
+def calibration_line(samples: int = 300) -> str:
+    """The machine's calibration figure as printed beside every benchmark's times: the
+    median of :func:`time_loop_per_point` (about 2.65 ms per point on an idle machine)."""
+    t = statistics.median(time_loop_per_point(samples))
+    return (f"calibration: python-control loop {t * 1e3:.2f} ms per point "
+            f"(about 2.65 ms on an idle machine)")
+
+
 def main() -> None:
     t_map = statistics.median(time_map())
     t_point = statistics.median(time_loop_per_point())
@@ -53,8 +61,7 @@ def main() -> None:
     print(f"iso-damping map {N} x {N}, (M_b, kappa, zeta_n) = (0.1, 0.5, 0.05)")
     print(f"  map (median of 7):                 {t_map:8.3f} s   (target <= 0.05 s)")
     print(f"  python-control loop, per point:    {t_point * 1e3:8.3f} ms (median of 300)")
-    print(f"  calibration: python-control loop {t_point * 1e3:.2f} ms per point "
-          "(idle machine: about 2.65)")
+    print(f"  {calibration_line()}")
     print(f"  python-control loop, extrapolated: {t_loop:8.1f} s")
     print(f"  speed-up:                          {t_loop / t_map:8.0f} x  (target >= 100 x)")
 

@@ -16,6 +16,8 @@ from __future__ import annotations
 import statistics
 import time
 
+from bench_map import calibration_line
+
 from stabkit.optimize import design_support
 
 NOMINAL = {"M_b": 0.1, "operating_points": (0.5, 0.05), "start": (1.0, 1.0)}
@@ -51,3 +53,4 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+    print(calibration_line())

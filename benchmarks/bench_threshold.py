@@ -21,6 +21,8 @@ import time
 
 import numpy as np
 
+from bench_map import calibration_line
+
 from stabkit.design import load_design
 from stabkit.examples import bundled_example
 from stabkit.study import Study
@@ -66,3 +68,4 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+    print(calibration_line())

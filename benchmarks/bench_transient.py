@@ -35,7 +35,7 @@ from stabkit.progress import show_progress
 from stabkit.spectrum import plot_comparison
 from stabkit.fe_films import TRANSIENT_GRID
 
-from bench_map import time_loop_per_point
+from bench_map import calibration_line
 
 SPEED_HZ = 35.0
 DURATION = 1.0
@@ -141,8 +141,7 @@ def main() -> None:
                      f"{DURATION:g} s from rest (last 10 revolutions)", fontsize=10)
         fig.savefig(args.figure, dpi=120)
         print(f"figure: {args.figure}")
-    print(f"calibration: python-control loop "
-          f"{statistics.median(time_loop_per_point()) * 1e3:.2f} ms per point")
+    print(calibration_line())
 
 
 if __name__ == "__main__":
