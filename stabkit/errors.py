@@ -183,6 +183,19 @@ def shown(value: Any) -> str:
     return repr(value)
 
 
+def _number(name: str, value: Any, what: str, where: str, accept, bools: bool) -> float:
+    """``value`` as a float when ``accept`` holds for it (and, unless ``bools``, it is not
+    a bool), else an InputError: "{name} must be a finite {what} number{where}, got ...".
+    """
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        v = math.nan
+    if (isinstance(value, bool) and not bools) or not (math.isfinite(v) and accept(v)):
+        raise InputError(f"{name} must be a finite {what}number{where}, got {shown(value)}.")
+    return v
+
+
 def positive(name: str, value: Any, unit: str = "") -> float:
     """``value`` as a float, or an InputError if it is not a finite positive number.
 
@@ -195,17 +208,8 @@ def positive(name: str, value: Any, unit: str = "") -> float:
     unit : str
         Its unit, for the message (e.g. "Pa s").
     """
-    where = f" [{unit}]" if unit else ""
-    message = f"{name} must be a finite positive number{where}, got {shown(value)}."
-    if isinstance(value, bool):
-        raise InputError(message)
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InputError(message) from None
-    if not (v > 0 and v < float("inf")):
-        raise InputError(message)
-    return v
+    return _number(name, value, "positive ", f" [{unit}]" if unit else "", lambda v: v > 0,
+                   bools=False)
 
 
 def non_negative(name: str, value: Any, unit: str = "") -> float:
@@ -220,16 +224,8 @@ def non_negative(name: str, value: Any, unit: str = "") -> float:
     unit : str
         Its unit, for the message (e.g. "rad/s").
     """
-    where = f" [{unit}]" if unit else ""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name} must be a finite non-negative number{where}, "
-                         f"got {shown(value)}.") from None
-    if not (v >= 0 and v < float("inf")):
-        raise InputError(f"{name} must be a finite non-negative number{where}, "
-                         f"got {shown(value)}.")
-    return v
+    return _number(name, value, "non-negative ", f" [{unit}]" if unit else "",
+                   lambda v: v >= 0, bools=True)
 
 
 def finite(name: str, value: Any, unit: str) -> float:
@@ -244,13 +240,7 @@ def finite(name: str, value: Any, unit: str) -> float:
     unit : str
         Its unit, for the message (e.g. "rad/s").
     """
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        v = math.nan
-    if isinstance(value, bool) or not math.isfinite(v):
-        raise InputError(f"{name} must be a finite number [{unit}], got {shown(value)}.")
-    return v
+    return _number(name, value, "", f" [{unit}]", lambda v: True, bools=False)
 
 
 def matrix2(name: str, value: Any, nonnegative_diagonal: bool = True) -> np.ndarray:
