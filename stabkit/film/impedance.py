@@ -9,7 +9,7 @@ spring (Boyle's law). It is fitted here by
 a spring A0 in parallel with Maxwell elements (a spring A_k in series with a damper A_k/p_k)
 of real relaxation rates p_k > 0. Each A is a real 2x2 matrix (the full anisotropic film);
 for a centred film they come out of the isotropic form [[a, b], [-b, a]]. The residues are a
-linear least-squares fit for given rates; the rates are log-spaced over the fitted range and
+linear least-squares fit for given rates; the rates are optimised (variable projection) and
 their number grows until the fit error is below the target. The model has two states per
 element: v_k' = -p_k v_k + p_k q, and the force is f = -(A0 q + sum_k A_k (q - v_k)).
 
@@ -20,17 +20,25 @@ References
 .. [2] J. S. Larsen, I. F. Santos, "Efficient solution of the non-linear Reynolds equation
    for compressible fluid using the finite element method", J. Braz. Soc. Mech. Sci. Eng.
    37 (2015): rational (spring-damper element) fits of gas-film impedances.
+.. [3] G. H. Golub, V. Pereyra, "The differentiation of pseudo-inverses and nonlinear
+   least squares problems whose variables separate", SIAM J. Numer. Anal. 10 (1973)
+   413-432: variable projection and its Jacobian.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
+
+from scipy.linalg import get_lapack_funcs
 
 from ..errors import InputError
 
 __all__ = ["RationalImpedance", "fit_impedance"]
+
+_GEQRF, _ORGQR, _TRTRI = get_lapack_funcs(("geqrf", "orgqr", "trtri"), dtype=float)
 
 
 @dataclass(frozen=True)
@@ -78,18 +86,134 @@ class RationalImpedance:
         return Am, Bm, Cm, Dm
 
 
-def _design(nu: np.ndarray, poles: np.ndarray) -> np.ndarray:
-    """Columns 1 and s/(s + p_k) at s = i nu."""
-    s = 1j * nu[:, None]
-    return np.hstack([np.ones((nu.size, 1)), s / (s + poles[None, :])])
+def _columns(nu: np.ndarray, log_rates: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Columns 1 and s/(s + p_k) at s = i nu, real parts stacked over imaginary parts, and
+    the derivatives of the rate columns in log p_k.
+
+    With s = i nu, s/(s + p) = (nu^2 + i nu p)/(nu^2 + p^2), and p d/dp of it is
+    (-2 p^2 nu^2 + i p nu (nu^2 - p^2))/(nu^2 + p^2)^2.
+    """
+    m = nu.size
+    p = np.exp(log_rates)
+    w2 = (nu * nu)[:, None]
+    wp = nu[:, None] * p
+    den = 1.0 / (w2 + p * p)
+    real, imag = w2 * den, wp * den                          # s/(s + p)
+    M = np.zeros((2 * m, p.size + 1))
+    M[:m, 0] = 1.0
+    M[:m, 1:] = real
+    M[m:, 1:] = imag
+    dM = np.empty((2 * m, p.size))
+    dM[:m] = -2.0 * imag * imag                              # -2 p^2 nu^2 / den^2
+    dM[m:] = imag * (2.0 * real - 1.0)                       # p nu (nu^2 - p^2) / den^2
+    return M, dM
+
+
+def _projection(nu, Y, log_rates):
+    """Residual, residues and exact Jacobian of the variable-projection problem.
+
+    For given rates the residues are the linear least-squares solution c = M^+ Y; the
+    residual is r = (I - P) Y with P = M M^+. Its derivative in log p_k is that of Golub and
+    Pereyra [3]_: -(I - P) dM_k c - (M^+)^T dM_k^T r, where dM_k is the derivative of M (only
+    its column k + 1 is not zero).
+
+    Returns ``None`` when the rates make M rank-deficient (two rates equal).
+    """
+    M, dM = _columns(nu, log_rates)
+    k = M.shape[1]
+    qr, tau, _, _ = _GEQRF(M)
+    d = np.abs(qr.diagonal())
+    if d.min() <= 1e-13 * d.max():
+        return None
+    Q = _ORGQR(qr, tau)[0]
+    R_inv = np.triu(_TRTRI(qr[:k])[0])                       # R is the upper triangle
+    coef = R_inv @ (Q.T @ Y)                                  # (n + 1, 4)
+    res = Y - M @ coef                                        # (2m, 4)
+    free_dM = dM - Q @ (Q.T @ dM)                             # (I - P) dM_k
+    pinv_t = Q @ R_inv.T[:, 1:]                               # (M^+)^T e_{k+1}
+    jac = -(free_dM[:, None, :] * coef[1:].T[None]
+            + pinv_t[:, None, :] * (res.T @ dM)[None])
+    return res.ravel(), coef, jac.reshape(-1, k - 1)
+
+
+class _Optimum(NamedTuple):
+    """Rates found by :func:`_optimise_rates`, with the residues and residual there."""
+
+    log_rates: np.ndarray
+    cost: float                     # squared residual over the largest |Z|^2 [-]
+    residues: np.ndarray            # (n + 1, 4), over the largest |Z|
+    residual: np.ndarray            # (2m, 4), over the largest |Z|
+
+    def model(self, nu: np.ndarray, scale: float) -> RationalImpedance:
+        """The rational model of these rates, in order of rate."""
+        order = np.argsort(self.log_rates)
+        m = nu.size
+        error = float(np.abs(self.residual[:m] + 1j * self.residual[m:]).max())
+        return RationalImpedance(self.residues[0].reshape(2, 2) * scale,
+                                 self.residues[1:][order].reshape(-1, 2, 2) * scale,
+                                 np.exp(self.log_rates[order]), nu, error)
+
+
+def _optimise_rates(nu, Y, start, bounds, max_iterations: int = 200) -> _Optimum | None:
+    """Levenberg-Marquardt on the projected residual, bounds held by an active set.
+
+    The damping follows Nielsen's update. Stops when the gradient is below 1e-8 of the
+    squared residual, when a step lowers the squared residual by less than 1e-12 of itself,
+    or when it moves the log rates by less than 1e-10. Returns ``None`` when the start is
+    rank-deficient.
+    """
+    lo, hi = bounds
+    x = start
+    found = _projection(nu, Y, x)
+    if found is None:
+        return None
+    r, coef, J = found
+    cost = r @ r
+    damping, growth = 1e-3, 2.0
+    for _ in range(max_iterations):
+        g = J.T @ r
+        H = J.T @ J
+        if x.min() <= lo or x.max() >= hi:          # rates on a bound pushing outwards
+            held = ((x <= lo) & (g > 0)) | ((x >= hi) & (g < 0))
+            g, H = np.where(held, 0.0, g), np.where(held[:, None] | held, 0.0, H)
+            H[held, held] = 1.0
+        if np.abs(g).max() <= 1e-8 * cost:
+            break
+        diagonal = np.diag(H.diagonal())
+        size = 1e-10 * (1.0 + np.abs(x).max())
+        while True:
+            step = np.linalg.solve(H + damping * diagonal, -g)
+            predicted = -(step @ g) - 0.5 * (step @ H @ step)
+            if predicted <= 1e-12 * cost or np.abs(step).max() <= size:
+                return _Optimum(x, cost, coef, r.reshape(-1, 4))   # nothing left to gain
+            trial = np.minimum(np.maximum(x + step, lo), hi)
+            found = _projection(nu, Y, trial)
+            trial_cost = np.inf if found is None else found[0] @ found[0]
+            if trial_cost < cost:
+                gain = (cost - trial_cost) / (2.0 * predicted)
+                damping *= max(1.0 / 3.0, 1.0 - (2.0 * min(gain, 1.0) - 1.0) ** 3)
+                growth = 2.0
+                break
+            damping *= growth
+            growth *= 2.0
+            if damping > 1e12:
+                return _Optimum(x, cost, coef, r.reshape(-1, 4))
+        converged = cost - trial_cost <= 1e-12 * cost or np.abs(trial - x).max() <= size
+        x, (r, coef, J), cost = trial, found, trial_cost
+        if converged:
+            break
+    return _Optimum(x, cost, coef, r.reshape(-1, 4))
 
 
 def _residues(nu: np.ndarray, Z: np.ndarray, poles: np.ndarray) -> np.ndarray:
-    """Least-squares residues (n + 1, 2, 2) for given rates (variable projection)."""
-    M = _design(nu, poles)
-    Ms = np.vstack([M.real, M.imag])
-    rhs = np.concatenate([Z.real.reshape(nu.size, 4), Z.imag.reshape(nu.size, 4)])
-    return np.linalg.lstsq(Ms, rhs, rcond=None)[0].reshape(poles.size + 1, 2, 2)
+    """Least-squares residues (n + 1, 2, 2) for given rates."""
+    M, _ = _columns(nu, np.log(poles))
+    return np.linalg.lstsq(M, _stacked(Z), rcond=None)[0].reshape(poles.size + 1, 2, 2)
+
+
+def _stacked(Z: np.ndarray) -> np.ndarray:
+    """Real parts of the four components over their imaginary parts, (2m, 4)."""
+    return np.concatenate([Z.real.reshape(-1, 4), Z.imag.reshape(-1, 4)])
 
 
 def _model(nu, Z, poles, scale) -> RationalImpedance:
@@ -99,14 +223,39 @@ def _model(nu, Z, poles, scale) -> RationalImpedance:
     return RationalImpedance(coef[0], coef[1:], poles, nu, err)
 
 
+def _starts(nu, previous: _Optimum, bounds) -> list[np.ndarray]:
+    """Starting log rates for one element more than ``previous``: a rate added where its
+    error is largest, and one added in the widest gap between its rates (or the fitted
+    range's ends)."""
+    lo, hi = bounds
+    rates = np.sort(previous.log_rates)
+    m = nu.size
+    error = np.abs(previous.residual[:m] + 1j * previous.residual[m:]).max(axis=1)
+    worst = np.log(nu[np.argmax(np.where(nu > 0, error, -1.0))])
+    edges = np.concatenate([[lo], rates, [hi]])
+    gap = np.argmax(np.diff(edges))
+    starts: list[np.ndarray] = []
+    for added in (worst, 0.5 * (edges[gap] + edges[gap + 1])):
+        start = np.sort(np.append(rates, added))
+        if (np.min(np.abs(rates - added)) > 1e-3
+                and not any(np.array_equal(start, other) for other in starts)):
+            starts.append(start)
+    return starts
+
+
 def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalImpedance:
     """Fit Z(nu) by the rational model, adding elements until the error is below ``tol``.
 
-    For each number of elements the rates start log-spaced over the positive frequencies
-    and are then optimised (Gauss-Newton in log p on the residual of the linear
-    least-squares residues: variable projection); an optimum whose rates merge (within 5 %)
-    is set aside, since its residues would only cancel (an ill-conditioned model), and the
-    log-spaced rates themselves stay a candidate. The best candidate is kept.
+    For each number of elements the rates are optimised by variable projection [3]_: the
+    residues are the linear least-squares solution for given rates, and the log rates
+    follow a Levenberg-Marquardt iteration with the exact Jacobian, held within a factor
+    e^2 of the fitted frequencies. The number of elements is a continuation: one element
+    starts log-spaced, and n elements start from the optimum of n - 1 with one rate added
+    where its error is largest or, if the rates of that optimum merge (within 5 %), with
+    one added in the widest gap between its rates (and the fitted range's ends). An
+    optimum whose rates merge is set aside, since its residues would only cancel (an
+    ill-conditioned model), but it still starts the next element count; the log-spaced
+    rates themselves stay a candidate. The best candidate is kept.
 
     Parameters
     ----------
@@ -125,8 +274,6 @@ def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalIm
         The smallest model that meets ``tol`` (or the best one with ``max_elements``; its
         ``fit_error`` says how good it is).
     """
-    from scipy.optimize import least_squares
-
     nu = np.asarray(nu, dtype=float)
     Z = np.asarray(Z, dtype=complex)
     if nu.ndim != 1 or Z.shape != (nu.size, 2, 2):
@@ -137,24 +284,25 @@ def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalIm
         raise InputError("impedance fit needs non-negative frequencies, two of them positive.")
     scale = np.abs(Z).max()
     lo, hi = np.log(pos.min()), np.log(pos.max())
-
-    def residual(logp):
-        coef = _residues(nu, Z, np.exp(logp))
-        err = RationalImpedance(coef[0], coef[1:], np.exp(logp), nu, 0.0)(nu) - Z
-        return np.concatenate([err.real.ravel(), err.imag.ravel()]) / scale
+    Y = _stacked(Z) / scale
 
     best = _model(nu, Z, np.zeros(0), scale)
+    previous = None
     for n in range(1, max_elements + 1):
         if best.fit_error <= tol:
             break
-        start = np.linspace(lo, hi, n + 2)[1:-1]
-        candidates = [_model(nu, Z, np.exp(start), scale)]      # log-spaced rates
-        opt = least_squares(residual, start, bounds=(lo - 2, hi + 2), x_scale=1.0,
-                            xtol=1e-10, ftol=1e-12)
-        poles = np.sort(np.exp(opt.x))
-        if n == 1 or np.min(poles[1:] / poles[:-1]) >= 1.05:    # merging rates only
-            candidates.append(_model(nu, Z, poles, scale))     # cancel each other
-        for model in candidates:
-            if model.fit_error < best.fit_error:
-                best = model
+        spaced = np.linspace(lo, hi, n + 2)[1:-1]
+        candidates = [_model(nu, Z, np.exp(spaced), scale)]       # log-spaced rates
+        optima = []
+        for start in [spaced] if previous is None else _starts(nu, previous, (lo, hi)):
+            optimum = _optimise_rates(nu, Y, start, (lo - 2, hi + 2))
+            if optimum is None:
+                continue
+            optima.append(optimum)
+            rates = np.sort(optimum.log_rates)
+            if np.all(np.diff(rates) >= np.log(1.05)):               # merging rates only
+                candidates.append(optimum.model(nu, scale))        # cancel each other
+                break
+        previous = min(optima, key=lambda optimum: optimum.cost, default=None)
+        best = min([best, *candidates], key=lambda model: model.fit_error)
     return best
