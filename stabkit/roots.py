@@ -3,10 +3,11 @@
 A map needs the roots of one quartic per grid point (the whirl-coordinate characteristic
 polynomial of the rotor-film-bush-support model). LAPACK's eigenvalue routine costs about
 15 us per 4x4 complex matrix; Ferrari's closed form evaluated with numpy on arrays, in
-blocks of a few thousand polynomials whose temporaries stay in the CPU cache, costs about
-0.5 us per point. Closed forms lose accuracy near multiple roots, so every
-root is polished by Newton's method and checked by its backward error; the few points that
-fail the check are recomputed from the companion matrix with ``numpy.linalg.eigvals``.
+blocks of a few thousand polynomials whose temporaries stay in the CPU cache (most of them
+updated in place), costs about 0.35 us per point. Closed forms lose accuracy near multiple
+roots, so every root is polished by Newton's method and checked by its backward error; the
+few points that fail the check are recomputed from the companion matrix with
+``numpy.linalg.eigvals``.
 
 References
 ----------
@@ -20,30 +21,40 @@ import numpy as np
 
 __all__ = ["BLOCK_SIZE", "damping_ratio", "monic_roots", "polynomial_roots"]
 
-_UNITY3 = np.exp(2j * np.pi * np.arange(3) / 3)
-
 #: Polynomials per block of the closed form: the temporaries of a block stay in the CPU
 #: cache.
 BLOCK_SIZE = 4096
 
+_HALF_ROOT3 = 0.5 * np.sqrt(3.0)
+
 
 def _sqrt(z: np.ndarray) -> np.ndarray:
-    """Principal square root of complex z (as numpy's, signed zeros included) from real
-    operations, about twice as fast as ``numpy.sqrt`` on complex arrays."""
+    """A square root of complex z from real operations, free of cancellation.
+
+    With m = sqrt((|z| + |Re z|) / 2) and n = Im z / (2 m), m + i n squares to z where
+    Re z >= 0 and n + i m where Re z < 0: the principal root up to its sign, about three
+    times as fast as ``numpy.sqrt`` on complex arrays. Cardano's and Ferrari's formulas
+    use a square root with both signs, so either sign serves.
+    """
     x, y = z.real, z.imag
-    t = np.sqrt(0.5 * (np.abs(z) + np.abs(x)))
-    u = 0.5 * np.abs(y) / np.where(t > 0, t, 1.0)
+    m = np.abs(z)
+    m += np.abs(x)
+    m *= 0.5
+    np.sqrt(m, out=m)
+    n = 0.5 * y
+    n /= np.maximum(m, np.finfo(float).tiny)     # m = 0 only where z = 0 (and y = 0)
     right = x >= 0
     out = np.empty_like(z)
-    out.real = np.where(right, t, u)
-    out.imag = np.copysign(np.where(right, u, t), y)
+    out.real = np.where(right, m, n)
+    out.imag = np.where(right, n, m)
     return out
 
 
 def _cbrt(z: np.ndarray) -> np.ndarray:
     """Principal cube root of complex z, |z|^(1/3) exp(i arg(z) / 3), about four times as
     fast as ``z ** (1 / 3)``."""
-    angle = np.arctan2(z.imag, z.real) / 3
+    angle = np.arctan2(z.imag, z.real)
+    angle /= 3
     size = np.cbrt(np.abs(z))
     out = np.empty_like(z)
     out.real = size * np.cos(angle)
@@ -51,37 +62,46 @@ def _cbrt(z: np.ndarray) -> np.ndarray:
     return out
 
 
-def _cubic_root_largest(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:
-    """Root of largest magnitude of U^3 + A U^2 + B U + C (Cardano)."""
-    shift = A / 3
-    P = B - A * shift
-    Q = (2 * shift * shift - B) * shift + C
-    disc = _sqrt(0.25 * Q * Q + P * P * P / 27)
-    plus, minus = disc - 0.5 * Q, -disc - 0.5 * Q
-    u = _cbrt(np.where(np.abs(plus) >= np.abs(minus), plus, minus))
-    zero = u == 0
-    with np.errstate(invalid="ignore", divide="ignore"):
-        v = np.where(zero, 0, P / (3 * np.where(zero, 1, u)))
-    best = u - v - shift
-    size = np.abs(best)
-    for w in _UNITY3[1:]:
-        root = u * w - v * w.conjugate() - shift
-        r_size = np.abs(root)
-        larger = r_size > size
-        best = np.where(larger, root, best)
-        size = np.where(larger, r_size, size)
-    return best
+def _away(s: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """s + d or s - d, whichever is larger in magnitude (d is overwritten)."""
+    np.negative(d, out=d, where=s.real * d.real + s.imag * d.imag < 0)
+    d += s
+    return d
 
 
-def _stable_pair(s: np.ndarray, d: np.ndarray, product: np.ndarray) -> tuple:
-    """(s + d) / 2 and (s - d) / 2 as the larger one and product / larger.
+def _resolvent_root(p: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Root of largest magnitude of Descartes' resolvent U^3 + 2p U^2 + (p^2 - 4r) U - q^2.
 
-    The larger one is zero only where s is (the biquadratic case, solved apart).
+    Cardano: U = w - shift with shift = 2p/3 and w^3 + P w + Q = 0, P = -p^2/3 - 4r,
+    Q = shift (4r - p^2/9) - q^2. With u^3 = -Q/2 +- sqrt(Q^2/4 + P^3/27) (the sign of the
+    larger magnitude) and v = P / (3u), the three roots are w = u - v and
+    w = -(u - v)/2 +- i sqrt(3)/2 (u + v).
     """
-    sign = np.where((s.real * d.real + s.imag * d.imag) >= 0, 1.0, -1.0)
-    big = 0.5 * (s + sign * d)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return big, product / big
+    shift = (2.0 / 3.0) * p
+    p2 = p * p
+    four_r = 4.0 * r
+    P = (-1.0 / 3.0) * p2
+    P -= four_r
+    Q = four_r - p2 / 9.0
+    Q *= shift
+    Q -= q * q
+    disc = _sqrt(0.25 * (Q * Q) + (P * P) * (P / 27.0))
+    Q *= -0.5
+    u = _cbrt(_away(Q, disc))
+    v = np.zeros_like(u)
+    np.divide(P, 3.0 * u, out=v, where=u != 0)    # u = 0 only where P = Q = 0
+    diff = u - v
+    total = u
+    total += v
+    half = -0.5 * diff
+    half -= shift
+    diff -= shift                                 # the root u - v
+    rotated = np.empty_like(total)                # i sqrt(3)/2 (u + v)
+    rotated.real = -_HALF_ROOT3 * total.imag
+    rotated.imag = _HALF_ROOT3 * total.real
+    other = _away(half, rotated)                  # the larger of the other two
+    np.copyto(diff, other, where=np.abs(other) > np.abs(diff))
+    return diff
 
 
 def _quartic_ferrari(c: np.ndarray) -> np.ndarray:
@@ -89,37 +109,63 @@ def _quartic_ferrari(c: np.ndarray) -> np.ndarray:
 
     Returns shape (4, N). The depressed quartic y^4 + p y^2 + q y + r (x = y - c1/4)
     factors as (y^2 + s y + t)(y^2 - s y + v) with U = s^2 the largest root of Descartes'
-    resolvent U^3 + 2 p U^2 + (p^2 - 4 r) U - q^2.
+    resolvent; each quadratic gives its larger root (y = (-+s +- sqrt(U - 4t))/2, the sign
+    away from cancellation) and the other one as t / y or v / y.
     """
     a, b, cc, d = c
-    a2 = a * a
-    p = b - 0.375 * a2
-    q = cc - 0.5 * a * (b - 0.25 * a2)
-    r = d - 0.25 * a * (cc - 0.25 * a * (b - 0.1875 * a2))
-    U = _cubic_root_largest(2 * p, p * p - 4 * r, -q * q)
+    # with a4 = a/4: p = b - 6 a4^2, q = cc - 2 a4 (b - 4 a4^2),
+    # r = d - a4 (cc - a4 (b - 3 a4^2))
+    a4 = 0.25 * a
+    a42 = a4 * a4
+    p = b - 6.0 * a42
+    q = b - 4.0 * a42
+    q *= a4
+    q *= -2.0
+    q += cc
+    r = b - 3.0 * a42
+    r *= a4
+    np.subtract(cc, r, out=r)
+    r *= a4
+    np.subtract(d, r, out=r)
+    U = _resolvent_root(p, q, r)
     s = _sqrt(U)
-    degenerate = np.abs(s) <= 1e-300
-    half_q_s = 0.5 * q / np.where(degenerate, 1.0, s)
-    mean = 0.5 * (p + U)
-    t, v = mean - half_q_s, mean + half_q_s
-    y1, y2 = _stable_pair(-s, _sqrt(U - 4 * t), t)
-    y3, y4 = _stable_pair(s, _sqrt(U - 4 * v), v)
-    y = np.stack([y1, y2, y3, y4])
+    degenerate = s == 0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        half_q_s = 0.5 * q
+        half_q_s /= s
+        t = p + U
+        t *= 0.5
+        v = t + half_q_s
+        t -= half_q_s
+        x = np.empty((4,) + a.shape, dtype=complex)
+        for i, (sign, product) in enumerate(((-1.0, t), (1.0, v))):
+            d2 = -4.0 * product
+            d2 += U
+            big = _away(sign * s, _sqrt(d2))
+            big *= 0.5
+            np.divide(product, big, out=x[2 * i + 1])
+            x[2 * i] = big
     # biquadratic (q = 0 and U = 0): y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
     if np.any(degenerate):
-        z = np.sqrt(p * p - 4 * r)
-        z1, z2 = np.sqrt(0.5 * (z - p)), np.sqrt(-0.5 * (z + p))
-        y = np.where(degenerate, np.stack([z1, -z1, z2, -z2]), y)
-    return y - 0.25 * a
+        pd, rd = p[degenerate], r[degenerate]
+        z = np.sqrt(pd * pd - 4 * rd)
+        z1, z2 = np.sqrt(0.5 * (z - pd)), np.sqrt(-0.5 * (z + pd))
+        x[:, degenerate] = np.stack([z1, -z1, z2, -z2])
+    x -= a4
+    return x
 
 
 def _value_and_slope(c: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """p(x) and p'(x) of monic polynomials, coefficients c (n, N) below the leading 1."""
     p = x + c[0]
-    dp = np.ones_like(x)
-    for k in range(1, c.shape[0]):
-        dp = dp * x + p
-        p = p * x + c[k]
+    dp = x + p
+    p *= x
+    p += c[1]
+    for k in range(2, c.shape[0]):
+        dp *= x
+        dp += p
+        p *= x
+        p += c[k]
     return p, dp
 
 
@@ -127,16 +173,20 @@ def _value(c: np.ndarray, x: np.ndarray) -> np.ndarray:
     """p(x) of monic polynomials, coefficients c (n, N) below the leading 1."""
     p = x + c[0]
     for k in range(1, c.shape[0]):
-        p = p * x + c[k]
+        p *= x
+        p += c[k]
     return p
 
 
 def _bound(c: np.ndarray, x: np.ndarray) -> np.ndarray:
     """sum |c_k| |x|^k (c_0 = 1), the scale of the backward error."""
-    ax, ac = np.abs(x), np.abs(c)
-    b = ax + ac[0]
+    ac = np.abs(c)
+    b = np.abs(x)
+    ax = b.copy()
+    b += ac[0]
     for k in range(1, c.shape[0]):
-        b = b * ax + ac[k]
+        b *= ax
+        b += ac[k]
     return b
 
 
@@ -151,20 +201,29 @@ def _companion_roots(c: np.ndarray) -> np.ndarray:
 
 
 def _quartic_roots(c: np.ndarray, rtol: float, newton_steps: int) -> np.ndarray:
-    """Roots (4, N) of monic quartics c (4, N): closed form, Newton, companion fallback."""
+    """Roots (4, N) of monic quartics c (4, N): closed form, Newton, companion fallback.
+
+    A Newton step is kept only where it reduces |p(x)|.
+    """
     x = _quartic_ferrari(c)
-    p = None
+    size = None                                      # |p(x)|
     for _ in range(newton_steps):
-        p, dp = _value_and_slope(c, x)
+        p, x_new = _value_and_slope(c, x)
         with np.errstate(invalid="ignore", divide="ignore"):
-            x_new = x - p / dp
-            p_new = _value(c, x_new)
-            better = np.abs(p_new) < np.abs(p)      # False where p' = 0 made x_new NaN
-        x = np.where(better, x_new, x)
-        p = np.where(better, p_new, p)
-    if p is None:
-        p = _value(c, x)
-    bad = ~np.all(np.isfinite(x) & (np.abs(p) <= rtol * _bound(c, x)), axis=0)
+            np.divide(p, x_new, out=x_new)
+            np.subtract(x, x_new, out=x_new)
+            size_new = np.abs(_value(c, x_new))
+            size = np.abs(p)
+            better = size_new < size                 # False where p' = 0 made x_new NaN
+        np.copyto(x, x_new, where=better)
+        np.copyto(size, size_new, where=better)
+    if size is None:
+        size = np.abs(_value(c, x))
+    bound = _bound(c, x)
+    with np.errstate(invalid="ignore"):
+        good = size <= rtol * bound
+    good &= np.isfinite(bound)
+    bad = ~np.all(good, axis=0)
     if np.any(bad):
         x[:, bad] = _companion_roots(c[:, bad].T).T
     return x
