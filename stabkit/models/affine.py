@@ -5,7 +5,9 @@ state matrix is affine in the support stiffness and damping,
 
     A(k_e, c_e) = A0 + k_e A1 + c_e A2,
 
-which three builds determine exactly (checked at a fourth). For an isotropic film and support
+which the model with its support cut open gives exactly: A0 is its state matrix, A1 and A2
+close its loop with a support of unit stiffness and of unit damping (checked against the
+full model at one support). For an isotropic film and support
 the state matrix commutes with the rotation of every (x, y) pair, and the whirl coordinate
 z = x + i y reduces it to a complex 4x4 matrix A_c whose spectrum and its conjugate make the
 real 8x8 one. Since k_e and c_e enter only the bush row of A_c, its characteristic
@@ -31,6 +33,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..roots import BLOCK_SIZE, damping_ratio, monic_roots
+from .blocks import support_block
 from .point_mass import RotorBearingSystem
 
 __all__ = ["AffineSupportModel", "whirl_polynomials"]
@@ -62,7 +65,12 @@ class AffineSupportModel:
 
     @classmethod
     def from_system(cls, system: RotorBearingSystem) -> "AffineSupportModel":
-        """Extract the affine structure from three python-control builds of ``system``.
+        """Extract the affine structure from the model of ``system`` with its support cut
+        open (:meth:`RotorBearingSystem.open_support_model`).
+
+        A0 is its state matrix; A1 and A2 close its loop with the support blocks of unit
+        stiffness and unit damping. The result is checked against the python-control model
+        at one support.
 
         Parameters
         ----------
@@ -77,20 +85,19 @@ class AffineSupportModel:
         if system.rigid_support:
             raise InputError("an iso-damping map needs a bush and support, the system is "
                              "rigidly mounted.")
-        k_ref, c_ref = system.film.k_direct, system.film.c_direct
-
-        def A(k: float, c: float) -> np.ndarray:
-            return np.asarray(system.with_support(k, c).model().A, dtype=float)
-
-        model = system.with_support(0.0, 0.0).model()
-        A0 = np.asarray(model.A, dtype=float)
-        A1 = (A(k_ref, 0.0) - A0) / k_ref
-        A2 = (A(0.0, c_ref) - A0) / c_ref
-        probe = A(2.0 * k_ref, 3.0 * c_ref)
-        affine = A0 + 2.0 * k_ref * A1 + 3.0 * c_ref * A2
-        if not np.allclose(probe, affine, rtol=1e-12, atol=1e-12 * np.abs(probe).max()):
-            raise RuntimeError("the state matrix is not affine in the support parameters.")
+        plant = system.open_support_model()
+        A0 = np.asarray(plant.A, dtype=float)
+        A1, A2 = (plant.B @ support_block(k, c).D @ plant.C for k, c in ((1.0, 0.0),
+                                                                         (0.0, 1.0)))
+        k_probe, c_probe = 2.0 * system.film.k_direct, 3.0 * system.film.c_direct
+        model = system.with_support(k_probe, c_probe).model()
+        probe = np.asarray(model.A, dtype=float)
+        affine = A0 + k_probe * A1 + c_probe * A2
+        scale = np.abs(probe).max()
         labels = list(model.state_labels)
+        if (labels != list(plant.state_labels)
+                or not np.allclose(probe, affine, rtol=1e-12, atol=1e-12 * scale)):
+            raise RuntimeError("the state matrix is not affine in the support parameters.")
         return cls(A0, A1, A2, labels, whirl_polynomials(labels, (A0, A1, A2)))
 
     @property

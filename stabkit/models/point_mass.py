@@ -74,6 +74,18 @@ def rigid_support_model(mass: float, film: FilmCoefficients | RationalImpedance
                            outputs=["x", "y"], name="rigid_support")
 
 
+def _flexible_support_parts(mass: float, film: FilmCoefficients | RationalImpedance,
+                            bush_mass: float, support_stiffness, support_damping
+                            ) -> tuple[list[ct.StateSpace], list[list[str]]]:
+    """Blocks and connections of rotor, film, bush and support in series (seed eq. 14)."""
+    blocks = [rotor_block(mass), any_film_block(film, relative=True), bush_block(bush_mass),
+              support_block(support_stiffness, support_damping)]
+    connections = (link("film", "rotor", MOTION)
+                   + link("rotor", "film", [("Fx_film", "Fx"), ("Fy_film", "Fy")])
+                   + bush_links("film", "bush", "support"))
+    return blocks, connections
+
+
 def flexible_support_model(mass: float, film: FilmCoefficients | RationalImpedance,
                            bush_mass: float,
                            support_stiffness, support_damping) -> ct.StateSpace:
@@ -106,11 +118,8 @@ def flexible_support_model(mass: float, film: FilmCoefficients | RationalImpedan
     >>> flexible_support_model(3.335e-3, film, 0.74e-3, 0.04e6, 17.0).nstates
     8
     """
-    blocks = [rotor_block(mass), any_film_block(film, relative=True), bush_block(bush_mass),
-              support_block(support_stiffness, support_damping)]
-    connections = (link("film", "rotor", MOTION)
-                   + link("rotor", "film", [("Fx_film", "Fx"), ("Fy_film", "Fy")])
-                   + bush_links("film", "bush", "support"))
+    blocks, connections = _flexible_support_parts(mass, film, bush_mass, support_stiffness,
+                                                  support_damping)
     return ct.interconnect(blocks, connections=connections, inplist=_EXT_IN,
                            inputs=["Fx_ext", "Fy_ext"],
                            outlist=["rotor.x", "rotor.y", "bush.x", "bush.y"],
@@ -297,13 +306,55 @@ class RotorBearingSystem:
         """Natural frequency of the rotor on the rigidly mounted film sqrt(k_ii/m) [rad/s]."""
         return float(np.sqrt(self.film.k_direct / self.rotor_mass))
 
+    @property
+    def _model_film(self) -> FilmCoefficients | RationalImpedance:
+        """The film of the models: the frequency-dependent one if given."""
+        return self.film_model if self.film_model is not None else self.film
+
     def model(self) -> ct.StateSpace:
         """The interconnected python-control model (seed eq. 4 or eq. 14)."""
-        film = self.film_model if self.film_model is not None else self.film
         if self.rigid_support:
-            return rigid_support_model(self.rotor_mass, film)
-        return flexible_support_model(self.rotor_mass, film, self.bush_mass,
+            return rigid_support_model(self.rotor_mass, self._model_film)
+        return flexible_support_model(self.rotor_mass, self._model_film, self.bush_mass,
                                       self.support_stiffness, self.support_damping)
+
+    def open_support_model(self) -> ct.StateSpace:
+        """The model of :meth:`model` with its support cut open.
+
+        The support is zero; the force of a support on the bush is the input, and the bush
+        motion that drives a support the output. Closing the loop with a static support
+        block S (:func:`stabkit.models.support_block`) gives the state matrix of the
+        supported model, A = A_o + B_o D_S C_o, affine in the support.
+
+        Returns
+        -------
+        control.StateSpace
+            The states of :meth:`model`; inputs ``Fx_support, Fy_support`` [N]; outputs
+            ``xb, yb`` [m] and ``vxb, vyb`` [m/s] of the bush.
+
+        Raises
+        ------
+        InputError
+            If the system is rigidly mounted.
+
+        Examples
+        --------
+        >>> film = FilmCoefficients.isotropic(0.472e6, 0.077e6, 3.0)
+        >>> system = RotorBearingSystem(3.335e-3, film, 0.74e-3, 0.04e6, 17.0)
+        >>> system.open_support_model().output_labels
+        ['xb', 'yb', 'vxb', 'vyb']
+        """
+        if self.rigid_support:
+            raise InputError("open_support_model needs a bush mass: this system is rigidly "
+                             "mounted.")
+        blocks, connections = _flexible_support_parts(self.rotor_mass, self._model_film,
+                                                      self.bush_mass, 0.0, 0.0)
+        return ct.interconnect(blocks, connections=connections,
+                               inplist=["bush.Fx_support", "bush.Fy_support"],
+                               inputs=["Fx_support", "Fy_support"],
+                               outlist=["bush.x", "bush.y", "bush.vx", "bush.vy"],
+                               outputs=["xb", "yb", "vxb", "vyb"], ignore_inputs=_EXT_IN,
+                               name="open_support")
 
     def rigidly_supported(self) -> "RotorBearingSystem":
         """The same rotor and film with the bush mounted rigidly."""
