@@ -215,8 +215,8 @@ def _quartic_roots(c: np.ndarray, rtol: float, newton_steps: int) -> np.ndarray:
             size_new = np.abs(_value(c, x_new))
             size = np.abs(p)
             better = size_new < size                 # False where p' = 0 made x_new NaN
-        np.copyto(x, x_new, where=better)
-        np.copyto(size, size_new, where=better)
+        x = np.where(better, x_new, x)
+        size = np.fmin(size_new, size)               # |p(x)| wherever x is finite
     if size is None:
         size = np.abs(_value(c, x))
     bound = _bound(c, x)
