@@ -63,10 +63,8 @@ def _cbrt(z: np.ndarray) -> np.ndarray:
 
 
 def _away(s: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """s + d or s - d, whichever is larger in magnitude (d is overwritten)."""
-    np.negative(d, out=d, where=s.real * d.real + s.imag * d.imag < 0)
-    d += s
-    return d
+    """s + d or s - d, whichever is larger in magnitude."""
+    return np.where(s.real * d.real + s.imag * d.imag < 0, s - d, s + d)
 
 
 def _resolvent_root(p: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.ndarray:
