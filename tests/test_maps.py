@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from stabkit import DimensionlessGroups, FilmCoefficients, InputError, RotorBearingSystem
+from stabkit.film.impedance import RationalImpedance
 from stabkit.maps import iso_damping_map, iso_damping_map_si
 from stabkit.models import AffineSupportModel
 from stabkit.roots import polynomial_roots
@@ -41,6 +42,24 @@ def test_dimensional_map_of_anisotropic_system_equals_poles():
         ref = poles_damping(system.with_support(imap.k_e[j], imap.c_e[i]))
         assert imap.zeta[i, j] == pytest.approx(ref, abs=1e-10)
     assert imap.design_point == pytest.approx((0.04e6 / film.k_direct, 17.0 / film.c_direct))
+
+
+@pytest.mark.parametrize("film_states", [False, True])
+def test_affine_state_matrix_equals_the_model(film_states):
+    """Closing the model with its support cut open gives the state matrix and states of the
+    python-control model at every support, also with a film model that has states."""
+    film = FilmCoefficients([[0.5e6, 0.08e6], [-0.06e6, 0.4e6]], [[3.0, 0.4], [-0.2, 2.5]])
+    fit = (RationalImpedance(film.K, (1e5 * np.eye(2))[None], np.array([3e3]),
+                             np.array([1.0]), 0.0) if film_states else None)
+    system = RotorBearingSystem(3.3e-3, film, 0.7e-3, 0.04e6, 17.0, film_model=fit)
+    model = AffineSupportModel.from_system(system)
+    for k, c in ((0.0, 0.0), (1e4, 0.0), (0.0, 30.0), (2e5, 5.0)):
+        ref = system.with_support(k, c).model()
+        A = np.asarray(ref.A)
+        np.testing.assert_allclose(model.state_matrix(k, c), A, rtol=1e-12,
+                                   atol=1e-12 * np.abs(A).max())
+        assert model.state_labels == list(ref.state_labels)
+    assert len(model.state_labels) == (10 if film_states else 8)     # one element: x, y
 
 
 def test_whirl_polynomial_gives_full_spectrum():

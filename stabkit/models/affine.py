@@ -6,8 +6,7 @@ state matrix is affine in the support stiffness and damping,
     A(k_e, c_e) = A0 + k_e A1 + c_e A2,
 
 which the model with its support cut open gives exactly: A0 is its state matrix, A1 and A2
-close its loop with a support of unit stiffness and of unit damping (checked against the
-full model at one support). For an isotropic film and support
+close its loop with a support of unit stiffness and of unit damping. For an isotropic film and support
 the state matrix commutes with the rotation of every (x, y) pair, and the whirl coordinate
 z = x + i y reduces it to a complex 4x4 matrix A_c whose spectrum and its conjugate make the
 real 8x8 one. Since k_e and c_e enter only the bush row of A_c, its characteristic
@@ -68,9 +67,10 @@ class AffineSupportModel:
         """Extract the affine structure from the model of ``system`` with its support cut
         open (:meth:`RotorBearingSystem.open_support_model`).
 
-        A0 is its state matrix; A1 and A2 close its loop with the support blocks of unit
-        stiffness and unit damping. The result is checked against the python-control model
-        at one support.
+        A0 is its state matrix. A support block is static (force D_S times the bush
+        motion) and the bush motion does not feed through from the support force, so the
+        support closes the loop exactly as A0 + B_o D_S C_o: A1 and A2 are B_o D_S C_o for
+        the support blocks of unit stiffness and of unit damping.
 
         Parameters
         ----------
@@ -89,15 +89,7 @@ class AffineSupportModel:
         A0 = np.asarray(plant.A, dtype=float)
         A1, A2 = (plant.B @ support_block(k, c).D @ plant.C for k, c in ((1.0, 0.0),
                                                                          (0.0, 1.0)))
-        k_probe, c_probe = 2.0 * system.film.k_direct, 3.0 * system.film.c_direct
-        model = system.with_support(k_probe, c_probe).model()
-        probe = np.asarray(model.A, dtype=float)
-        affine = A0 + k_probe * A1 + c_probe * A2
-        scale = np.abs(probe).max()
-        labels = list(model.state_labels)
-        if (labels != list(plant.state_labels)
-                or not np.allclose(probe, affine, rtol=1e-12, atol=1e-12 * scale)):
-            raise RuntimeError("the state matrix is not affine in the support parameters.")
+        labels = list(plant.state_labels)
         return cls(A0, A1, A2, labels, whirl_polynomials(labels, (A0, A1, A2)))
 
     @property
