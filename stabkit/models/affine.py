@@ -1,16 +1,16 @@
 """The state matrix of a rotor on a flexible, damped support, affine in the support.
 
-The python-control model of rotor, film, bush and support is built and checked once; its
-state matrix is affine in the support stiffness and damping,
+The python-control model of rotor, film, bush and support is built once; its state matrix
+is affine in the support stiffness and damping,
 
     A(k_e, c_e) = A0 + k_e A1 + c_e A2,
 
 which the model with its support cut open gives exactly: A0 is its state matrix, A1 and A2
-close its loop with a support of unit stiffness and of unit damping. For an isotropic film and support
-the state matrix commutes with the rotation of every (x, y) pair, and the whirl coordinate
-z = x + i y reduces it to a complex 4x4 matrix A_c whose spectrum and its conjugate make the
-real 8x8 one. Since k_e and c_e enter only the bush row of A_c, its characteristic
-polynomial is affine as well,
+close its loop with a support of unit stiffness and of unit damping. For an isotropic film
+and support the state matrix commutes with the rotation of every (x, y) pair, and the whirl
+coordinate z = x + i y reduces it to a complex 4x4 matrix A_c whose spectrum and its
+conjugate make the real 8x8 one. Since k_e and c_e enter only the bush row of A_c, its
+characteristic polynomial is affine as well,
 
     p(s) = p0(s) + k_e p1(s) + c_e p2(s),
 
