@@ -32,8 +32,8 @@ def _sqrt(z: np.ndarray) -> np.ndarray:
     """A square root of complex z from real operations, free of cancellation.
 
     With m = sqrt((|z| + |Re z|) / 2) and n = Im z / (2 m), m + i n squares to z where
-    Re z >= 0 and n + i m where Re z < 0: the principal root up to its sign, about three
-    times as fast as ``numpy.sqrt`` on complex arrays. Cardano's and Ferrari's formulas
+    Re z >= 0 and n + i m where Re z < 0: the principal root up to its sign, about twice
+    as fast as ``numpy.sqrt`` on complex arrays. Cardano's and Ferrari's formulas
     use a square root with both signs, so either sign serves.
     """
     x, y = z.real, z.imag
