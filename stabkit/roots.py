@@ -206,10 +206,10 @@ def _quartic_roots(c: np.ndarray, rtol: float, newton_steps: int) -> np.ndarray:
     x = _quartic_ferrari(c)
     size = None                                      # |p(x)|
     for _ in range(newton_steps):
-        p, x_new = _value_and_slope(c, x)
+        p, step = _value_and_slope(c, x)
         with np.errstate(invalid="ignore", divide="ignore"):
-            np.divide(p, x_new, out=x_new)
-            np.subtract(x, x_new, out=x_new)
+            np.divide(p, step, out=step)
+            x_new = np.subtract(x, step, out=step)
             size_new = np.abs(_value(c, x_new))
             size = np.abs(p)
             better = size_new < size                 # False where p' = 0 made x_new NaN
