@@ -45,7 +45,8 @@ def film_memory(grid, gas: bool = False) -> float:
     """Estimated peak memory of a film solve on ``grid`` [bytes].
 
     The film's matrix has n_theta n_z unknowns and a band of 2 n_z + 1 (the zig-zag order
-    of the oil film, the reverse Cuthill-McKee order of the gas film); a solve holds a few
+    of the oil film; the gas film's columns in the order of rotation from a groove, or
+    folded where no groove cuts the ring); a solve holds a few
     such bands of doubles (:data:`FILM_BANDS`): the peak of traced allocations of an oil
     equilibrium with its coefficients measured 2.5 to 2.7 bands on grids of 5,000 to 45,000
     cells (the factor of the pressurised cells, the right-hand sides), that of a gas film's

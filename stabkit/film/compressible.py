@@ -43,9 +43,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.sparse as sp
 from scipy.linalg import get_lapack_funcs
-from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..errors import ConvergenceError, InputError
 from .geometry import BearingGeometry
@@ -66,46 +64,107 @@ def _fitted(D: np.ndarray, a_delta: np.ndarray) -> np.ndarray:
     return np.where(small, D * (1 - x / 2 + x * x / 12), a_delta / (np.exp(xs) - 1.0))
 
 
-class _BandedSolver:
-    """Banded LU (LAPACK gbsv) for sparse matrices of one film's pattern.
+def _column_order(mesh: Mesh) -> np.ndarray:
+    """Circumferential columns in the order that gives the narrowest band.
 
-    The cells are put once in reverse Cuthill-McKee order, which brings the periodic
-    finite-volume stencil to a bandwidth of about the number of axial cells; a banded LU
-    is then several times faster than a general sparse one and needs no ordering per
-    solve.
+    Where a fixed-pressure face cuts the ring, the columns follow the rotation from a cut
+    and only neighbouring columns couple (half-bandwidth n_z); an uncut ring is folded,
+    0, n - 1, 1, n - 2, ..., so that the wrap-around couples columns two apart (2 n_z).
+    """
+    n = mesh.n_theta
+    cut = np.flatnonzero(mesh.face_left[mesh.west] < 0)
+    if cut.size:
+        return np.roll(np.arange(n), -cut[0])
+    fold = np.empty(n, dtype=int)
+    fold[0::2] = np.arange((n + 1) // 2)
+    fold[1::2] = n - 1 - np.arange(n // 2)
+    return fold
+
+
+class _Stencil:
+    """The unknowns each face flux couples, and the film's matrices in LAPACK band storage.
+
+    Built once per grid: the unknowns are put in the order of :func:`_column_order`, and
+    the band storage position of every entry of the Jacobian (in the order of
+    :meth:`GasFilmState.jacobian`'s derivatives) is fixed, so that a matrix is assembled
+    by one summation of its entries into place.
+
+    Attributes
+    ----------
+    left, right : ndarray (n_faces, n_z) of int
+        Unknown before and after each circumferential face, -1 for a fixed side.
+    idx : ndarray (n_theta, n_z) of int
+        Unknown of each cell.
+    order : ndarray (n,) of int
+        Unknown at each position of the band.
+    rank : ndarray (n,) of int
+        Position in the band of each unknown.
+    lower, upper : int
+        Sub- and super-diagonals of the band.
+    diagonal : int
+        Row of the diagonal in the band storage.
+    shape : (int, int)
+        Shape of the band storage, (2 lower + upper + 1, n) (the first ``lower`` rows are
+        the room the LU factors fill in).
     """
 
-    def __init__(self, pattern: sp.spmatrix) -> None:
-        self.order = reverse_cuthill_mckee(sp.csr_matrix(pattern), symmetric_mode=False)
+    def __init__(self, mesh: Mesh) -> None:
+        nt, nz = mesh.n_theta, mesh.n_z
+        n = nt * nz
+        fl, fr = mesh.face_left, mesh.face_right
+        self.idx = idx = np.arange(n).reshape(nt, nz)
+        self.left = np.where(fl[:, None] >= 0, idx[np.maximum(fl, 0)], -1)
+        self.right = np.where(fr[:, None] >= 0, idx[np.maximum(fr, 0)], -1)
+        self.order = idx[_column_order(mesh)].ravel()
+        self.rank = np.empty(n, dtype=int)
+        self.rank[self.order] = np.arange(n)
+        L, Rr = self.left, self.right
+        up = np.where(np.arange(nz) < nz - 1, np.roll(idx, -1, axis=1), -1)
+        # rows and columns of d(flux)/d(side) entries: R[left] += q_theta, R[right] -= q_theta
+        # and R[j] += q_z[j], R[j + 1] -= q_z[j] (q_z[j] from P[j] and P[j + 1])
+        rows = [L, L, Rr, Rr, idx, idx, up, up]
+        cols = [L, Rr, L, Rr, idx, up, idx, up]
+        valid = np.concatenate([((r >= 0) & (c >= 0)).ravel() for r, c in zip(rows, cols)])
+        r = self.rank[np.concatenate([x.ravel() for x in rows])]
+        c = self.rank[np.concatenate([x.ravel() for x in cols])]
+        self.lower = int(np.max((r - c)[valid], initial=0))
+        self.upper = int(np.max((c - r)[valid], initial=0))
+        self.diagonal = self.lower + self.upper
+        self.shape = (2 * self.lower + self.upper + 1, n)
+        size = self.shape[0] * n
+        self._position = np.where(valid, (self.diagonal + r - c) * n + c, size)
 
-    def band(self, A: sp.spmatrix) -> tuple[int, int, np.ndarray]:
-        """(lower, upper, LAPACK band storage) of A in the solver's order."""
-        B = sp.csr_matrix(A)[self.order][:, self.order].tocoo()
-        B.sum_duplicates()
-        lower = int(max(np.max(B.row - B.col, initial=0), 0))
-        upper = int(max(np.max(B.col - B.row, initial=0), 0))
-        band = np.zeros((2 * lower + upper + 1, A.shape[0]), dtype=B.dtype)
-        band[lower + upper + B.row - B.col, B.col] = B.data
-        return lower, upper, band
+    def assemble(self, entries: np.ndarray) -> np.ndarray:
+        """Band storage of the matrix with the given entries (duplicates summed).
 
-    def solve(self, banded: tuple[int, int, np.ndarray], rhs: np.ndarray) -> np.ndarray:
-        """Solution of the banded system for a right-hand side (n,) or (n, k).
+        Parameters
+        ----------
+        entries : ndarray
+            The values of the Jacobian's derivatives, concatenated in their fixed order
+            (those of fixed sides included; they are dropped).
+        """
+        size = self.shape[0] * self.shape[1]
+        return np.bincount(self._position, entries, size + 1)[:size].reshape(self.shape)
+
+    def solve(self, band: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Solution of the banded system for a right-hand side (n,) or (n, k) in the
+        unknowns' own numbering."""
+        return self.solve_ordered(band, rhs[self.order])[self.rank]
+
+    def solve_ordered(self, band: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Solution (banded LU, LAPACK gbsv) for a right-hand side in the band's order.
 
         Raises
         ------
         numpy.linalg.LinAlgError
             When the matrix is singular.
         """
-        lower, upper, band = banded
-        b = rhs[self.order].astype(np.result_type(band, rhs))
+        b = rhs.astype(np.result_type(band, rhs))
         gbsv = get_lapack_funcs("gbsv", (band, b))
-        _, _, x, info = gbsv(lower, upper, band, b)
+        _, _, x, info = gbsv(self.lower, self.upper, band, b)
         if info != 0:
             raise np.linalg.LinAlgError(f"singular banded matrix (LAPACK info {info})")
-        out = np.empty_like(x)
-        out[self.order] = x
-        return out
-
+        return x
 
 
 @dataclass(frozen=True)
@@ -190,6 +249,7 @@ class GasFilmProblem:
     n_z: int = 12
     max_iterations: int = 50
     _mesh: Mesh | None = field(default=None, repr=False)
+    _stencil: _Stencil | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.viscosity) and self.viscosity > 0):
@@ -226,6 +286,13 @@ class GasFilmProblem:
                     f"{self.n_theta} cells around the bore (cell Peclet number {peclet:.3g}); "
                     f"{advice}.")
         return self._mesh
+
+    @property
+    def stencil(self) -> _Stencil:
+        """The couplings and band storage of the grid's matrices (built once)."""
+        if self._stencil is None:
+            self._stencil = _Stencil(self.mesh)
+        return self._stencil
 
     def solve(self, e_x: float, e_y: float, start: np.ndarray | None = None
               ) -> GasFilmSolution:
@@ -299,8 +366,9 @@ def transient_forces(problem: GasFilmProblem, position, t_end: float, steps: int
             a, hist = 1.5, 2.0 * store[-1] - 0.5 * store[-2]
         for it in range(problem.max_iterations):
             R = state.residual(P, Hf, Hc, lam) - 2 * lam * V * (a * P * Hcell - hist) / dtau
-            J = state.jacobian(P, lam, Hf, Hc) - sp.diags(2 * lam * V * a * Hcell / dtau)
-            dP = state.linear_solve(J, -R)
+            J = state.jacobian(P, lam, Hf, Hc)
+            J[state.stencil.diagonal] -= (2 * lam * V * a * Hcell / dtau)[state.stencil.order]
+            dP = state.stencil.solve(J, -R)
             P = P + dP
             if np.abs(dP).max() < 1e-12:
                 break
@@ -335,28 +403,12 @@ class GasFilmState:
         dist[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
         dist[-1] = 0.5 * m.dzeta[-1]
         self.dist_z = dist
-        idx = np.arange(self.n).reshape(m.n_theta, nz)
-        self.idx = idx
-        # face -> unknowns (or -1 for a fixed side), per axial row
-        self.L = np.where(fl[:, None] >= 0, idx[np.maximum(fl, 0)], -1)
-        self.Rr = np.where(fr[:, None] >= 0, idx[np.maximum(fr, 0)], -1)
-        tw, te = m.face_theta[m.west], m.face_theta[m.east]
-        te = np.where(te < tw, te + 2 * np.pi, te)
-        self.int_cos = np.sin(te) - np.sin(tw)
-        self.int_sin = np.cos(tw) - np.cos(te)
+        self.stencil = problem.stencil
+        self.int_cos, self.int_sin = m.cell_trig
         self.volume = (m.dtheta[:, None] * m.dzeta[None, :]).ravel()
-        self._banded: _BandedSolver | None = None
-
-    def banded_solver(self, pattern: sp.spmatrix) -> _BandedSolver:
-        """The banded solver of this film's matrices (ordered once, on first use)."""
-        if self._banded is None:
-            self._banded = _BandedSolver(pattern)
-        return self._banded
-
-    def linear_solve(self, A: sp.spmatrix, rhs: np.ndarray) -> np.ndarray:
-        """A^-1 rhs for a matrix of this film's pattern (banded LU)."""
-        solver = self.banded_solver(A)
-        return solver.solve(solver.band(A), rhs)
+        scale = 2 * problem.ambient_pressure * problem.geometry.radius ** 2
+        self.force_weights = -scale * np.stack([np.outer(self.int_cos, m.dzeta).ravel(),
+                                                np.outer(self.int_sin, m.dzeta).ravel()])
 
     def film(self, ecc) -> tuple[np.ndarray, np.ndarray]:
         g, m = self.problem.geometry, self.m
@@ -381,8 +433,9 @@ class GasFilmState:
 
     def _sides(self, P):
         Pf = P.reshape(self.m.n_theta, self.m.n_z)
-        Pl = np.where(self.L >= 0, P[np.maximum(self.L, 0)], self.P_fixed[:, None])
-        Pr = np.where(self.Rr >= 0, P[np.maximum(self.Rr, 0)], self.P_fixed[:, None])
+        L, Rr = self.stencil.left, self.stencil.right
+        Pl = np.where(L >= 0, P[np.maximum(L, 0)], self.P_fixed[:, None])
+        Pr = np.where(Rr >= 0, P[np.maximum(Rr, 0)], self.P_fixed[:, None])
         return Pf, Pl, Pr
 
     def residual(self, P, Hf, Hc, lam):
@@ -390,41 +443,27 @@ class GasFilmState:
         m = self.m
         Pf, Pl, Pr = self._sides(P)
         qt = self._theta_flux(Pl, Pr, Hf, lam)
-        R = np.zeros((m.n_theta, m.n_z), dtype=np.result_type(P, Hf))
-        np.add.at(R, m.face_left[m.face_left >= 0], qt[m.face_left >= 0])
-        np.add.at(R, m.face_right[m.face_right >= 0], -qt[m.face_right >= 0])
+        R = qt[m.east] - qt[m.west]           # out through the east face, in through the west
         Pu = np.concatenate([Pf[:, 1:], np.ones((m.n_theta, 1))], axis=1)
         qz = self._zeta_flux(Pf, Pu, Hc)      # through the face above each cell
         R += qz
         R[:, 1:] -= qz[:, :-1]
         return R.ravel()
 
-    def jacobian(self, P, lam, Hf=None, Hc=None) -> sp.csc_matrix:
-        """Exact Jacobian dR/dP from complex-step derivatives of each face flux."""
+    def jacobian(self, P, lam, Hf=None, Hc=None) -> np.ndarray:
+        """Exact Jacobian dR/dP from complex-step derivatives of each face flux, in the
+        stencil's band storage."""
         m = self.m
         Hf = self.Hf if Hf is None else Hf
         Hc = self.Hc if Hc is None else Hc
         Pf, Pl, Pr = self._sides(P)
         dql = self._theta_flux(Pl + 1j * _STEP, Pr, Hf, lam).imag / _STEP
         dqr = self._theta_flux(Pl, Pr + 1j * _STEP, Hf, lam).imag / _STEP
-        rows, cols, vals = [], [], []
-        for side, sign in ((self.L, 1.0), (self.Rr, -1.0)):       # R[left] += q, R[right] -= q
-            for nb, dq in ((self.L, dql), (self.Rr, dqr)):
-                ok = (side >= 0) & (nb >= 0)
-                rows.append(side[ok])
-                cols.append(nb[ok])
-                vals.append(sign * dq[ok])
         Pu = np.concatenate([Pf[:, 1:], np.ones((m.n_theta, 1))], axis=1)
         dqd = self._zeta_flux(Pf + 1j * _STEP, Pu, Hc).imag / _STEP
         dqu = self._zeta_flux(Pf, Pu + 1j * _STEP, Hc).imag / _STEP
-        i = self.idx
-        # R[j] += qz[j]; R[j + 1] -= qz[j]; qz[j] depends on P[j] and P[j + 1] (not the end)
-        rows += [i.ravel(), i[:, :-1].ravel(), i[:, 1:].ravel(), i[:, 1:].ravel()]
-        cols += [i.ravel(), i[:, 1:].ravel(), i[:, :-1].ravel(), i[:, 1:].ravel()]
-        vals += [dqd.ravel(), dqu[:, :-1].ravel(), -dqd[:, :-1].ravel(), -dqu[:, :-1].ravel()]
-        return sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows),
-                                                     np.concatenate(cols))),
-                             shape=(self.n, self.n))
+        return self.stencil.assemble(np.concatenate(
+            [d.ravel() for d in (dql, dqr, -dql, -dqr, dqd, dqu, -dqd, -dqu)]))
 
     def newton(self, lam: float, start: np.ndarray | None, tol: float = 1e-11):
         P = np.ones(self.n) if start is None else np.array(start, dtype=float)
@@ -438,7 +477,7 @@ class GasFilmState:
             if res < tol:
                 return P, it - 1, res
             try:
-                dP = self.linear_solve(self.jacobian(P, lam), -R)
+                dP = self.stencil.solve(self.jacobian(P, lam), -R)
             except np.linalg.LinAlgError:             # singular Jacobian: give up here
                 return None, it, res
             step = 1.0
@@ -457,11 +496,9 @@ class GasFilmState:
         self.J = self.jacobian(P, self.problem.bearing_number)
 
     def _force(self, P: np.ndarray) -> np.ndarray:
-        """Film force on the journal for a dimensionless pressure field (gauge) [N]."""
-        pr, m = self.problem, self.m
-        Pm = (P.reshape(m.n_theta, m.n_z) @ m.dzeta)
-        scale = 2 * pr.ambient_pressure * pr.geometry.radius ** 2
-        return -np.array([Pm @ self.int_cos, Pm @ self.int_sin]) * scale
+        """Film force on the journal [N] for a dimensionless pressure field (gauge),
+        (2,) for a field (n,) or (2, k) for k fields (n, k)."""
+        return self.force_weights @ P
 
     def solution(self, elapsed: float, its: int, res: float) -> GasFilmSolution:
         pr, g, m = self.problem, self.problem.geometry, self.m
@@ -487,9 +524,8 @@ class GasFilmState:
         """K(0) [N/m], the derivative of the steady force (real arithmetic)."""
         with one_blas_thread():
             RH = self._dR_dH()
-            P1 = self.linear_solve(self.J, -RH)
-        return -np.column_stack([self._force(P1[:, k]) for k in range(2)]) \
-            / self.problem.geometry.clearance
+            P1 = self.stencil.solve(self.J, -RH)
+        return -self._force(P1) / self.problem.geometry.clearance
 
     def _dR_dH(self) -> np.ndarray:
         """Directional derivatives of the steady residual for H1 = -cos, -sin (n, 2)."""
@@ -516,16 +552,17 @@ class GasFilmState:
                                np.repeat(-self.int_sin / m.dtheta, m.n_z)])
         Z = np.zeros((gam.size, 2, 2), dtype=complex)
         H0 = np.repeat(self.Hc, m.n_z)
-        # the squeeze term only adds to the diagonal: band J once, shift the diagonal
-        solver = self.banded_solver(self.J)
-        lower, upper, band = solver.band(self.J)
-        diagonal = band[lower + upper].astype(complex)
-        band = band.astype(complex)
-        squeeze = (H0 * self.volume)[solver.order]
+        # the squeeze term only adds to the diagonal: shift the diagonal of J's band; the
+        # systems are solved and their forces taken in the band's order
+        st = self.stencil
+        diagonal = self.J[st.diagonal]
+        band = self.J.astype(complex)
+        squeeze = (H0 * self.volume)[st.order]
+        steady = -RH[st.order]
+        moving = ((self.P * self.volume)[:, None] * H1c)[st.order]
+        weights = self.force_weights[:, st.order]
         for n, g in enumerate(gam):
-            band[lower + upper] = diagonal - 2j * lam * g * squeeze
-            rhs = -RH + 2j * lam * g * (self.P * self.volume)[:, None] * H1c
-            P1 = solver.solve((lower, upper, band), rhs)
-            dF = np.column_stack([self._force(P1[:, k]) for k in range(2)])
-            Z[n] = -dF / c
+            band[st.diagonal] = diagonal - 2j * lam * g * squeeze
+            P1 = st.solve_ordered(band, steady + 2j * lam * g * moving)
+            Z[n] = -(weights @ P1) / c
         return Z
