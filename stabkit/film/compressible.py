@@ -16,7 +16,7 @@ exponential fitting (Scharfetter-Gummel / Il'in),
 
 which is exact for the one-dimensional flux at any Peclet number and second order on a
 smooth solution. The steady equations are solved by Newton's method; the Jacobian of each
-face flux is exact (complex-step differentiation of the face formula), and a continuation in
+face flux is exact (the derivatives of the face formula), and a continuation in
 Lambda takes over when Newton does not converge from P = 1.
 
 For a journal whirling at nu, q = q0 + Re(q1 e^{i nu t}) and P = P0 + Re(P1 e^{i nu t}); the
@@ -62,6 +62,13 @@ def _fitted(D: np.ndarray, a_delta: np.ndarray) -> np.ndarray:
     small = np.abs(x) < 1e-4
     xs = np.where(small, 1.0, x)
     return np.where(small, D * (1 - x / 2 + x * x / 12), a_delta / (np.exp(xs) - 1.0))
+
+
+def _fitted_slope(D: np.ndarray, a_delta: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """dg/dD at fixed a delta for g = :func:`_fitted` (D, a delta): (g / D)(x + g / D), x =
+    a delta / D, which is 1 - x^2 / 12 on the series branch."""
+    x = a_delta / D
+    return np.where(np.abs(x) < 1e-4, 1 - x * x / 12, g / D * (x + g / D))
 
 
 def _column_order(mesh: Mesh) -> np.ndarray:
@@ -425,11 +432,31 @@ class GasFilmState:
         return (g * (Pr - Pl) / m.face_distance[:, None] - (lam * Hf)[:, None] * Pl) \
             * m.dzeta[None, :]
 
+    def _theta_flux_slopes(self, Pl, Pr, Hf, lam):
+        """Derivatives of :meth:`_theta_flux` with respect to Pl and Pr."""
+        m = self.m
+        H3 = (Hf ** 3)[:, None]
+        D = 0.5 * (Pl + Pr) * H3
+        a_delta = (lam * Hf * m.face_distance)[:, None]
+        g = _fitted(D, a_delta)
+        delta = m.face_distance[:, None]
+        dD = 0.5 * H3 * _fitted_slope(D, a_delta, g) * (Pr - Pl) / delta   # through D
+        dz = m.dzeta[None, :]
+        return (dD - g / delta - (lam * Hf)[:, None]) * dz, (dD + g / delta) * dz
+
     def _zeta_flux(self, Pd, Pu, Hc):
         """Axial flux D (Pu - Pd) / delta dtheta through the face between a cell (Pd) and
         the one above it or the bearing end (Pu)."""
         D = 0.5 * (Pd + Pu) * (Hc ** 3)[:, None]
         return D * (Pu - Pd) / self.dist_z[None, : Pd.shape[1]] * self.m.dtheta[:, None]
+
+    def _zeta_flux_slopes(self, Pd, Pu, Hc):
+        """Derivatives of :meth:`_zeta_flux` with respect to Pd and Pu."""
+        H3 = (Hc ** 3)[:, None]
+        D = 0.5 * (Pd + Pu) * H3
+        dD = 0.5 * H3 * (Pu - Pd)
+        scale = self.m.dtheta[:, None] / self.dist_z[None, : Pd.shape[1]]
+        return (dD - D) * scale, (dD + D) * scale
 
     def _sides(self, P):
         Pf = P.reshape(self.m.n_theta, self.m.n_z)
@@ -451,17 +478,15 @@ class GasFilmState:
         return R.ravel()
 
     def jacobian(self, P, lam, Hf=None, Hc=None) -> np.ndarray:
-        """Exact Jacobian dR/dP from complex-step derivatives of each face flux, in the
-        stencil's band storage."""
+        """Exact Jacobian dR/dP from the derivatives of each face flux, in the stencil's
+        band storage."""
         m = self.m
         Hf = self.Hf if Hf is None else Hf
         Hc = self.Hc if Hc is None else Hc
         Pf, Pl, Pr = self._sides(P)
-        dql = self._theta_flux(Pl + 1j * _STEP, Pr, Hf, lam).imag / _STEP
-        dqr = self._theta_flux(Pl, Pr + 1j * _STEP, Hf, lam).imag / _STEP
+        dql, dqr = self._theta_flux_slopes(Pl, Pr, Hf, lam)
         Pu = np.concatenate([Pf[:, 1:], np.ones((m.n_theta, 1))], axis=1)
-        dqd = self._zeta_flux(Pf + 1j * _STEP, Pu, Hc).imag / _STEP
-        dqu = self._zeta_flux(Pf, Pu + 1j * _STEP, Hc).imag / _STEP
+        dqd, dqu = self._zeta_flux_slopes(Pf, Pu, Hc)
         return self.stencil.assemble(np.concatenate(
             [d.ravel() for d in (dql, dqr, -dql, -dqr, dqd, dqu, -dqd, -dqu)]))
 
