@@ -223,6 +223,21 @@ def test_frequency_table_matches_single_points():
     assert np.all(tab.C[:, 0, 0, 0] > tab.C[:, 1, 0, 0])     # damping falls with frequency
 
 
+@pytest.mark.parametrize("geometry, rpm", [
+    (BearingGeometry.wave(L, 2 * R, C, 5e-6, groove_position=1.0), 500000),
+    (BearingGeometry.plain(L, 2 * R, C), 6000000)])
+def test_impedance_at_many_whirl_ratios_equals_single_ratio_solves(geometry, rpm):
+    """Seventeen whirl ratios share one Krylov space of the perturbation, solved to a
+    residual of 1e-12 (Z within 1e-10 of the largest); one ratio alone is a direct banded
+    solve. At Lambda = 61 the plain bearing's largest ratios are beyond the space's 17
+    blocks and are solved directly."""
+    state = GasFilmProblem(geometry, MU_AIR, rpm * np.pi / 30).solve(0.1, -0.2).state
+    ratios = np.concatenate([[0.0], np.geomspace(0.05, 2.0, 16)])
+    Z = state.impedance(ratios)
+    one = np.array([state.impedance([r])[0] for r in ratios])
+    assert np.abs(Z - one).max() <= 1e-10 * np.abs(one).max()
+
+
 def test_frequency_table_plot_draws_on_the_given_axes():
     import matplotlib.pyplot as plt
 

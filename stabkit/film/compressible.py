@@ -24,7 +24,9 @@ first-order equations
 
     (J_P - 2 i Lambda gamma H0 V) P1 = -(dR/dH) H1 + 2 i Lambda gamma P0 H1 V,
 
-gamma = nu / omega, give the film impedance Z(nu) = K(nu) + i nu C(nu) (f1 = -Z q1).
+gamma = nu / omega, give the film impedance Z(nu) = K(nu) + i nu C(nu) (f1 = -Z q1). The
+systems of many whirl ratios differ by the diagonal squeeze term alone and share one real
+factorisation of J_P and one Krylov space (:func:`_shifted_solutions`).
 
 References
 ----------
@@ -54,6 +56,10 @@ from .mesh import MAX_GRID_CELLS, Mesh, build_mesh
 __all__ = ["GasFilmProblem", "GasFilmSolution", "GasFilmState", "transient_forces"]
 
 _STEP = 1e-30          # complex step
+#: Whirl ratios from which the perturbations are solved in one Krylov space rather than by a
+#: complex factorisation each: a block of the space costs about one such factorisation, and
+#: the seed's wave bearing needs 6 blocks at Lambda = 0.2 to 14 at Lambda = 15.
+_KRYLOV_RATIOS = 10
 
 
 def _fitted(D: np.ndarray, a_delta: np.ndarray) -> np.ndarray:
@@ -86,6 +92,80 @@ def _column_order(mesh: Mesh) -> np.ndarray:
     fold[0::2] = np.arange((n + 1) // 2)
     fold[1::2] = n - 1 - np.arange(n // 2)
     return fold
+
+
+def _shifted_solutions(apply, c0: np.ndarray, c1: np.ndarray, shifts: np.ndarray,
+                       max_blocks: int, tol: float = 1e-12
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """x(s) solving (I - i s M) x = c0 + i s c1 for real shifts s, all from one Krylov space.
+
+    A Krylov space does not change when the identity is added to the matrix, so one block
+    Arnoldi basis V of M from [c0, c1], M V_m = V_m H_m + V_{m+1} B E_m^T, serves every
+    shift: x(s) = V_m y(s) with (I - i s H_m) y(s) = R_0 (e_1 + i s e_2) (c = V_1 R_0), whose
+    residual is i s V_{m+1} B y_m(s) (y_m the last block of y). Blocks are added until the
+    residual of every shift is below ``tol`` relative to its right-hand side.
+
+    Parameters
+    ----------
+    apply : callable
+        V (n, p) -> M V.
+    c0, c1 : ndarray (n, k)
+        Real right-hand sides.
+    shifts : ndarray (m,)
+        s [-].
+    max_blocks : int
+        Most blocks of 2 k vectors in the basis.
+    tol : float
+        Relative residual [-].
+
+    Returns
+    -------
+    basis : ndarray (n, q)
+        V_m.
+    coefficients : ndarray (m, q, k), complex
+        y(s): x(s) = basis @ coefficients[i].
+    converged : ndarray (m,) of bool
+        The shifts whose residual met ``tol`` (the others' y are the last iterates).
+    """
+    n, k = c0.shape
+    p = 2 * k
+    Vt = np.zeros((p * (max_blocks + 1), n))              # the basis vectors as rows
+    H = np.zeros((p * (max_blocks + 1), p * max_blocks))
+    Q, R0 = np.linalg.qr(np.hstack([c0, c1]))
+    Vt[:p] = Q.T
+    s = np.asarray(shifts, dtype=float)[:, None, None]
+    rhs = R0[:, :k] + 1j * s * R0[:, k:]                  # (m, p, k)
+    size = np.linalg.norm(rhs, axis=1)
+
+    def projected(which, q, B):
+        b = np.zeros((which.size, q, k), dtype=complex)
+        b[:, :p] = rhs[which]
+        y = np.linalg.solve(np.eye(q) - 1j * s[which] * H[:q, :q], b)
+        residual = np.abs(s[which, 0]) * np.linalg.norm(B @ y[:, q - p:], axis=1)
+        return y, np.all(residual <= tol * size[which], axis=1)
+
+    every = np.arange(s.size)
+    watched = every[[np.argmax(np.abs(shifts))]]          # the largest shift converges last
+    for j in range(max_blocks):
+        block, done = slice(j * p, (j + 1) * p), slice(0, (j + 1) * p)
+        W = apply(Vt[block].T)
+        for _ in range(2):                                # classical Gram-Schmidt, twice
+            h = Vt[done] @ W
+            W -= Vt[done].T @ h
+            H[done, block] += h
+        Q, B = np.linalg.qr(W)
+        Vt[(j + 1) * p:(j + 2) * p] = Q.T
+        H[(j + 1) * p:(j + 2) * p, block] = B
+        q = (j + 1) * p
+        y, converged = projected(watched, q, B)
+        if np.all(converged):
+            y, converged = projected(every, q, B)
+            if np.all(converged):
+                break
+            watched = every[~converged]
+    else:
+        y, converged = projected(every, q, B)
+    return Vt[:q].T, y, converged
 
 
 class _Stencil:
@@ -157,6 +237,29 @@ class _Stencil:
         """Solution of the banded system for a right-hand side (n,) or (n, k) in the
         unknowns' own numbering."""
         return self.solve_ordered(band, rhs[self.order])[self.rank]
+
+    def factorise(self, band: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Banded LU factors (LAPACK gbtrf) of a matrix, for :meth:`solve_factored`.
+
+        Raises
+        ------
+        numpy.linalg.LinAlgError
+            When the matrix is singular.
+        """
+        gbtrf = get_lapack_funcs("gbtrf", (band,))
+        lu, pivots, info = gbtrf(band, self.lower, self.upper)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"singular banded matrix (LAPACK info {info})")
+        return lu, pivots
+
+    def solve_factored(self, factors: tuple[np.ndarray, np.ndarray], rhs: np.ndarray
+                       ) -> np.ndarray:
+        """Solution (LAPACK gbtrs) for right-hand sides (n, k) in the band's order, from the
+        factors of :meth:`factorise`."""
+        lu, pivots = factors
+        gbtrs = get_lapack_funcs("gbtrs", (lu, rhs))
+        x, _ = gbtrs(lu, self.lower, self.upper, rhs, pivots)
+        return x
 
     def solve_ordered(self, band: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         """Solution (banded LU, LAPACK gbsv) for a right-hand side in the band's order.
@@ -575,19 +678,28 @@ class GasFilmState:
         RH = self._dR_dH()
         H1c = np.column_stack([np.repeat(-self.int_cos / m.dtheta, m.n_z),   # mean H1
                                np.repeat(-self.int_sin / m.dtheta, m.n_z)])
-        Z = np.zeros((gam.size, 2, 2), dtype=complex)
         H0 = np.repeat(self.Hc, m.n_z)
-        # the squeeze term only adds to the diagonal: shift the diagonal of J's band; the
-        # systems are solved and their forces taken in the band's order
+        # (J - i s S) P1 = steady + i s moving, s = 2 Lambda gamma and S the diagonal of the
+        # squeeze term, is (I - i s J^-1 S) P1 = J^-1 steady + i s J^-1 moving: for many
+        # whirl ratios one real factorisation of J and one Krylov space of J^-1 S, of at most
+        # as many blocks as ratios; a ratio it does not resolve is solved directly (a
+        # complex factorisation of J with the squeeze term). All in the band's order.
         st = self.stencil
-        diagonal = self.J[st.diagonal]
-        band = self.J.astype(complex)
         squeeze = (H0 * self.volume)[st.order]
         steady = -RH[st.order]
         moving = ((self.P * self.volume)[:, None] * H1c)[st.order]
         weights = self.force_weights[:, st.order]
-        for n, g in enumerate(gam):
-            band[st.diagonal] = diagonal - 2j * lam * g * squeeze
-            P1 = st.solve_ordered(band, steady + 2j * lam * g * moving)
-            Z[n] = -(weights @ P1) / c
+        Z = np.zeros((gam.size, 2, 2), dtype=complex)
+        converged = np.zeros(gam.size, dtype=bool)
+        if gam.size >= _KRYLOV_RATIOS:
+            factors = st.factorise(self.J)
+            basis, y, converged = _shifted_solutions(
+                lambda V: st.solve_factored(factors, squeeze[:, None] * V),
+                st.solve_factored(factors, steady), st.solve_factored(factors, moving),
+                2 * lam * gam, gam.size)
+            Z = -np.matmul(weights @ basis, y) / c
+        band = self.J.astype(complex)
+        for n in np.flatnonzero(~converged):
+            band[st.diagonal] = self.J[st.diagonal] - 2j * lam * gam[n] * squeeze
+            Z[n] = -(weights @ st.solve_ordered(band, steady + 2j * lam * gam[n] * moving)) / c
         return Z
