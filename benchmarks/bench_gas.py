@@ -6,6 +6,10 @@ Waumans et al. (2011) wave bearing (r = 3 mm, L = 6 mm, c = 10 um, a_w = 5 um, t
 36 deg relief grooves), air at 20 C. Prints the median time of one equilibrium (the 3.335 g
 rotor's weight) plus the coefficients at (500 000 rpm, nu = omega/2) at the default grid, and
 of a table of 20 speeds x 5 whirl ratios. Targets: at most 0.2 s and 5 s on a 2-core machine.
+Also the film part of the bundled spindle's threshold from scratch (benchmarks/
+bench_threshold.py): the centred film and its impedance at the 17 whirl ratios of the
+rational fit at each of the search's 8 starting speeds (no target of its own; the threshold's
+is 0.3 s).
 """
 
 from __future__ import annotations
@@ -37,6 +41,13 @@ def table() -> None:
     bearing.frequency_table(speeds, [0.0, 0.25, 0.5, 0.75, 1.0], load=LOAD)
 
 
+def threshold_films() -> None:
+    bearing = JournalBearing(GEOMETRY, Gas.air())
+    ratios = np.concatenate([[0.0], np.geomspace(0.05, 2.0, 16)])
+    for w in np.geomspace(20000, 1500000, 8) * np.pi / 30:
+        bearing.impedance(w, ratios, eccentricity=(0.0, 0.0))
+
+
 def median_time(fn, repeats: int) -> float:
     fn()
     times = []
@@ -54,6 +65,8 @@ def main() -> None:
           f"{median_time(one_point, 7) * 1e3:7.1f} ms (target <= 200 ms)")
     print(f"  table, 20 speeds x 5 whirl ratios:           "
           f"{median_time(table, 3):7.2f} s  (target <= 5 s)")
+    print(f"  threshold's films, 8 speeds x 17 whirl ratios: "
+          f"{median_time(threshold_films, 7) * 1e3:5.0f} ms")
 
 
 if __name__ == "__main__":
