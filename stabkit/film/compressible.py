@@ -359,7 +359,7 @@ class GasFilmProblem:
     n_z: int = 12
     max_iterations: int = 50
     _mesh: Mesh | None = field(default=None, repr=False)
-    _stencil: _Stencil | None = field(default=None, repr=False)
+    _stencil: _Stencil | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.viscosity) and self.viscosity > 0):
