@@ -16,7 +16,7 @@ exponential fitting (Scharfetter-Gummel / Il'in),
 
 which is exact for the one-dimensional flux at any Peclet number and second order on a
 smooth solution. The steady equations are solved by Newton's method; the Jacobian of each
-face flux is exact (complex-step differentiation of the face formula), and a continuation in
+face flux is exact (the derivatives of the face formula), and a continuation in
 Lambda takes over when Newton does not converge from P = 1.
 
 For a journal whirling at nu, q = q0 + Re(q1 e^{i nu t}) and P = P0 + Re(P1 e^{i nu t}); the
@@ -24,7 +24,9 @@ first-order equations
 
     (J_P - 2 i Lambda gamma H0 V) P1 = -(dR/dH) H1 + 2 i Lambda gamma P0 H1 V,
 
-gamma = nu / omega, give the film impedance Z(nu) = K(nu) + i nu C(nu) (f1 = -Z q1).
+gamma = nu / omega, give the film impedance Z(nu) = K(nu) + i nu C(nu) (f1 = -Z q1). The
+systems of many whirl ratios differ by the diagonal squeeze term alone and share one real
+factorisation of J_P and one Krylov space (:func:`_shifted_solutions`).
 
 References
 ----------
@@ -43,9 +45,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.sparse as sp
 from scipy.linalg import get_lapack_funcs
-from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..errors import ConvergenceError, InputError
 from .geometry import BearingGeometry
@@ -56,6 +56,10 @@ from .mesh import MAX_GRID_CELLS, Mesh, build_mesh
 __all__ = ["GasFilmProblem", "GasFilmSolution", "GasFilmState", "transient_forces"]
 
 _STEP = 1e-30          # complex step
+#: Whirl ratios from which the perturbations are solved in one Krylov space rather than by a
+#: complex factorisation each: a block of the space costs about one such factorisation, and
+#: the seed's wave bearing needs 6 blocks at Lambda = 0.2 to 14 at Lambda = 15.
+_KRYLOV_RATIOS = 10
 
 
 def _fitted(D: np.ndarray, a_delta: np.ndarray) -> np.ndarray:
@@ -66,46 +70,211 @@ def _fitted(D: np.ndarray, a_delta: np.ndarray) -> np.ndarray:
     return np.where(small, D * (1 - x / 2 + x * x / 12), a_delta / (np.exp(xs) - 1.0))
 
 
-class _BandedSolver:
-    """Banded LU (LAPACK gbsv) for sparse matrices of one film's pattern.
+def _fitted_slope(D: np.ndarray, a_delta: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """dg/dD at fixed a delta for g = :func:`_fitted` (D, a delta): (g / D)(x + g / D), x =
+    a delta / D, which is 1 - x^2 / 12 on the series branch."""
+    x = a_delta / D
+    return np.where(np.abs(x) < 1e-4, 1 - x * x / 12, g / D * (x + g / D))
 
-    The cells are put once in reverse Cuthill-McKee order, which brings the periodic
-    finite-volume stencil to a bandwidth of about the number of axial cells; a banded LU
-    is then several times faster than a general sparse one and needs no ordering per
-    solve.
+
+def _column_order(mesh: Mesh) -> np.ndarray:
+    """Circumferential columns in the order that gives the narrowest band.
+
+    Where a fixed-pressure face cuts the ring, the columns follow the rotation from a cut
+    and only neighbouring columns couple (half-bandwidth n_z); an uncut ring is folded,
+    0, n - 1, 1, n - 2, ..., so that the wrap-around couples columns two apart (2 n_z).
+    """
+    n = mesh.n_theta
+    cut = np.flatnonzero(mesh.face_left[mesh.west] < 0)
+    if cut.size:
+        return np.roll(np.arange(n), -cut[0])
+    fold = np.empty(n, dtype=int)
+    fold[0::2] = np.arange((n + 1) // 2)
+    fold[1::2] = n - 1 - np.arange(n // 2)
+    return fold
+
+
+def _shifted_solutions(apply, c0: np.ndarray, c1: np.ndarray, shifts: np.ndarray,
+                       max_blocks: int, tol: float = 1e-12
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """x(s) solving (I - i s M) x = c0 + i s c1 for real shifts s, all from one Krylov space.
+
+    A Krylov space does not change when the identity is added to the matrix, so one block
+    Arnoldi basis V of M from [c0, c1], M V_m = V_m H_m + V_{m+1} B E_m^T, serves every
+    shift: x(s) = V_m y(s) with (I - i s H_m) y(s) = R_0 (e_1 + i s e_2) (c = V_1 R_0), whose
+    residual is i s V_{m+1} B y_m(s) (y_m the last block of y). Blocks are added until the
+    residual of every shift is below ``tol`` relative to its right-hand side.
+
+    Parameters
+    ----------
+    apply : callable
+        V (n, p) -> M V.
+    c0, c1 : ndarray (n, k)
+        Real right-hand sides.
+    shifts : ndarray (m,)
+        s [-].
+    max_blocks : int
+        Most blocks of 2 k vectors in the basis.
+    tol : float
+        Relative residual [-].
+
+    Returns
+    -------
+    basis : ndarray (n, q)
+        V_m.
+    coefficients : ndarray (m, q, k), complex
+        y(s): x(s) = basis @ coefficients[i].
+    converged : ndarray (m,) of bool
+        The shifts whose residual met ``tol`` (the others' y are the last iterates).
+    """
+    n, k = c0.shape
+    p = 2 * k
+    Vt = np.zeros((p * (max_blocks + 1), n))              # the basis vectors as rows
+    H = np.zeros((p * (max_blocks + 1), p * max_blocks))
+    Q, R0 = np.linalg.qr(np.hstack([c0, c1]))
+    Vt[:p] = Q.T
+    s = np.asarray(shifts, dtype=float)[:, None, None]
+    rhs = R0[:, :k] + 1j * s * R0[:, k:]                  # (m, p, k)
+    size = np.linalg.norm(rhs, axis=1)
+
+    def projected(which, q, B):
+        b = np.zeros((which.size, q, k), dtype=complex)
+        b[:, :p] = rhs[which]
+        y = np.linalg.solve(np.eye(q) - 1j * s[which] * H[:q, :q], b)
+        residual = np.abs(s[which, 0]) * np.linalg.norm(B @ y[:, q - p:], axis=1)
+        return y, np.all(residual <= tol * size[which], axis=1)
+
+    every = np.arange(s.size)
+    watched = every[[np.argmax(np.abs(shifts))]]          # the largest shift converges last
+    for j in range(max_blocks):
+        block, done = slice(j * p, (j + 1) * p), slice(0, (j + 1) * p)
+        W = apply(Vt[block].T)
+        for _ in range(2):                                # classical Gram-Schmidt, twice
+            h = Vt[done] @ W
+            W -= Vt[done].T @ h
+            H[done, block] += h
+        Q, B = np.linalg.qr(W)
+        Vt[(j + 1) * p:(j + 2) * p] = Q.T
+        H[(j + 1) * p:(j + 2) * p, block] = B
+        q = (j + 1) * p
+        y, converged = projected(watched, q, B)
+        if np.all(converged):
+            y, converged = projected(every, q, B)
+            if np.all(converged):
+                break
+            watched = every[~converged]
+    else:
+        y, converged = projected(every, q, B)
+    return Vt[:q].T, y, converged
+
+
+class _Stencil:
+    """The unknowns each face flux couples, and the film's matrices in LAPACK band storage.
+
+    Built once per grid: the unknowns are put in the order of :func:`_column_order`, and
+    the band storage position of every entry of the Jacobian (in the order of
+    :meth:`GasFilmState.jacobian`'s derivatives) is fixed, so that a matrix is assembled
+    by one summation of its entries into place.
+
+    Attributes
+    ----------
+    left, right : ndarray (n_faces, n_z) of int
+        Unknown before and after each circumferential face, -1 for a fixed side.
+    idx : ndarray (n_theta, n_z) of int
+        Unknown of each cell.
+    order : ndarray (n,) of int
+        Unknown at each position of the band.
+    rank : ndarray (n,) of int
+        Position in the band of each unknown.
+    lower, upper : int
+        Sub- and super-diagonals of the band.
+    diagonal : int
+        Row of the diagonal in the band storage.
+    shape : (int, int)
+        Shape of the band storage, (2 lower + upper + 1, n) (the first ``lower`` rows are
+        the room the LU factors fill in).
     """
 
-    def __init__(self, pattern: sp.spmatrix) -> None:
-        self.order = reverse_cuthill_mckee(sp.csr_matrix(pattern), symmetric_mode=False)
+    def __init__(self, mesh: Mesh) -> None:
+        nt, nz = mesh.n_theta, mesh.n_z
+        n = nt * nz
+        fl, fr = mesh.face_left, mesh.face_right
+        self.idx = idx = np.arange(n).reshape(nt, nz)
+        self.left = np.where(fl[:, None] >= 0, idx[np.maximum(fl, 0)], -1)
+        self.right = np.where(fr[:, None] >= 0, idx[np.maximum(fr, 0)], -1)
+        self.order = idx[_column_order(mesh)].ravel()
+        self.rank = np.empty(n, dtype=int)
+        self.rank[self.order] = np.arange(n)
+        L, Rr = self.left, self.right
+        up = np.where(np.arange(nz) < nz - 1, np.roll(idx, -1, axis=1), -1)
+        # rows and columns of d(flux)/d(side) entries: R[left] += q_theta, R[right] -= q_theta
+        # and R[j] += q_z[j], R[j + 1] -= q_z[j] (q_z[j] from P[j] and P[j + 1])
+        rows = [L, L, Rr, Rr, idx, idx, up, up]
+        cols = [L, Rr, L, Rr, idx, up, idx, up]
+        valid = np.concatenate([((r >= 0) & (c >= 0)).ravel() for r, c in zip(rows, cols)])
+        r = self.rank[np.concatenate([x.ravel() for x in rows])]
+        c = self.rank[np.concatenate([x.ravel() for x in cols])]
+        self.lower = int(np.max((r - c)[valid], initial=0))
+        self.upper = int(np.max((c - r)[valid], initial=0))
+        self.diagonal = self.lower + self.upper
+        self.shape = (2 * self.lower + self.upper + 1, n)
+        size = self.shape[0] * n
+        self._position = np.where(valid, (self.diagonal + r - c) * n + c, size)
 
-    def band(self, A: sp.spmatrix) -> tuple[int, int, np.ndarray]:
-        """(lower, upper, LAPACK band storage) of A in the solver's order."""
-        B = sp.csr_matrix(A)[self.order][:, self.order].tocoo()
-        B.sum_duplicates()
-        lower = int(max(np.max(B.row - B.col, initial=0), 0))
-        upper = int(max(np.max(B.col - B.row, initial=0), 0))
-        band = np.zeros((2 * lower + upper + 1, A.shape[0]), dtype=B.dtype)
-        band[lower + upper + B.row - B.col, B.col] = B.data
-        return lower, upper, band
+    def assemble(self, entries: np.ndarray) -> np.ndarray:
+        """Band storage of the matrix with the given entries (duplicates summed).
 
-    def solve(self, banded: tuple[int, int, np.ndarray], rhs: np.ndarray) -> np.ndarray:
-        """Solution of the banded system for a right-hand side (n,) or (n, k).
+        Parameters
+        ----------
+        entries : ndarray
+            The values of the Jacobian's derivatives, concatenated in their fixed order
+            (those of fixed sides included; they are dropped).
+        """
+        size = self.shape[0] * self.shape[1]
+        return np.bincount(self._position, entries, size + 1)[:size].reshape(self.shape)
+
+    def solve(self, band: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Solution of the banded system for a right-hand side (n,) or (n, k) in the
+        unknowns' own numbering."""
+        return self.solve_ordered(band, rhs[self.order])[self.rank]
+
+    def factorise(self, band: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Banded LU factors (LAPACK gbtrf) of a matrix, for :meth:`solve_factored`.
 
         Raises
         ------
         numpy.linalg.LinAlgError
             When the matrix is singular.
         """
-        lower, upper, band = banded
-        b = rhs[self.order].astype(np.result_type(band, rhs))
-        gbsv = get_lapack_funcs("gbsv", (band, b))
-        _, _, x, info = gbsv(lower, upper, band, b)
+        gbtrf = get_lapack_funcs("gbtrf", (band,))
+        lu, pivots, info = gbtrf(band, self.lower, self.upper)
         if info != 0:
             raise np.linalg.LinAlgError(f"singular banded matrix (LAPACK info {info})")
-        out = np.empty_like(x)
-        out[self.order] = x
-        return out
+        return lu, pivots
 
+    def solve_factored(self, factors: tuple[np.ndarray, np.ndarray], rhs: np.ndarray
+                       ) -> np.ndarray:
+        """Solution (LAPACK gbtrs) for right-hand sides (n, k) in the band's order, from the
+        factors of :meth:`factorise`."""
+        lu, pivots = factors
+        gbtrs = get_lapack_funcs("gbtrs", (lu, rhs))
+        x, _ = gbtrs(lu, self.lower, self.upper, rhs, pivots)
+        return x
+
+    def solve_ordered(self, band: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Solution (banded LU, LAPACK gbsv) for a right-hand side in the band's order.
+
+        Raises
+        ------
+        numpy.linalg.LinAlgError
+            When the matrix is singular.
+        """
+        b = rhs.astype(np.result_type(band, rhs))
+        gbsv = get_lapack_funcs("gbsv", (band, b))
+        _, _, x, info = gbsv(self.lower, self.upper, band, b)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"singular banded matrix (LAPACK info {info})")
+        return x
 
 
 @dataclass(frozen=True)
@@ -190,6 +359,7 @@ class GasFilmProblem:
     n_z: int = 12
     max_iterations: int = 50
     _mesh: Mesh | None = field(default=None, repr=False)
+    _stencil: _Stencil | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.viscosity) and self.viscosity > 0):
@@ -226,6 +396,13 @@ class GasFilmProblem:
                     f"{self.n_theta} cells around the bore (cell Peclet number {peclet:.3g}); "
                     f"{advice}.")
         return self._mesh
+
+    @property
+    def stencil(self) -> _Stencil:
+        """The couplings and band storage of the grid's matrices (built once)."""
+        if self._stencil is None:
+            self._stencil = _Stencil(self.mesh)
+        return self._stencil
 
     def solve(self, e_x: float, e_y: float, start: np.ndarray | None = None
               ) -> GasFilmSolution:
@@ -299,8 +476,9 @@ def transient_forces(problem: GasFilmProblem, position, t_end: float, steps: int
             a, hist = 1.5, 2.0 * store[-1] - 0.5 * store[-2]
         for it in range(problem.max_iterations):
             R = state.residual(P, Hf, Hc, lam) - 2 * lam * V * (a * P * Hcell - hist) / dtau
-            J = state.jacobian(P, lam, Hf, Hc) - sp.diags(2 * lam * V * a * Hcell / dtau)
-            dP = state.linear_solve(J, -R)
+            J = state.jacobian(P, lam, Hf, Hc)
+            J[state.stencil.diagonal] -= (2 * lam * V * a * Hcell / dtau)[state.stencil.order]
+            dP = state.stencil.solve(J, -R)
             P = P + dP
             if np.abs(dP).max() < 1e-12:
                 break
@@ -335,28 +513,12 @@ class GasFilmState:
         dist[:-1] = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
         dist[-1] = 0.5 * m.dzeta[-1]
         self.dist_z = dist
-        idx = np.arange(self.n).reshape(m.n_theta, nz)
-        self.idx = idx
-        # face -> unknowns (or -1 for a fixed side), per axial row
-        self.L = np.where(fl[:, None] >= 0, idx[np.maximum(fl, 0)], -1)
-        self.Rr = np.where(fr[:, None] >= 0, idx[np.maximum(fr, 0)], -1)
-        tw, te = m.face_theta[m.west], m.face_theta[m.east]
-        te = np.where(te < tw, te + 2 * np.pi, te)
-        self.int_cos = np.sin(te) - np.sin(tw)
-        self.int_sin = np.cos(tw) - np.cos(te)
+        self.stencil = problem.stencil
+        self.int_cos, self.int_sin = m.cell_trig
         self.volume = (m.dtheta[:, None] * m.dzeta[None, :]).ravel()
-        self._banded: _BandedSolver | None = None
-
-    def banded_solver(self, pattern: sp.spmatrix) -> _BandedSolver:
-        """The banded solver of this film's matrices (ordered once, on first use)."""
-        if self._banded is None:
-            self._banded = _BandedSolver(pattern)
-        return self._banded
-
-    def linear_solve(self, A: sp.spmatrix, rhs: np.ndarray) -> np.ndarray:
-        """A^-1 rhs for a matrix of this film's pattern (banded LU)."""
-        solver = self.banded_solver(A)
-        return solver.solve(solver.band(A), rhs)
+        scale = 2 * problem.ambient_pressure * problem.geometry.radius ** 2
+        self.force_weights = -scale * np.stack([np.outer(self.int_cos, m.dzeta).ravel(),
+                                                np.outer(self.int_sin, m.dzeta).ravel()])
 
     def film(self, ecc) -> tuple[np.ndarray, np.ndarray]:
         g, m = self.problem.geometry, self.m
@@ -373,16 +535,37 @@ class GasFilmState:
         return (g * (Pr - Pl) / m.face_distance[:, None] - (lam * Hf)[:, None] * Pl) \
             * m.dzeta[None, :]
 
+    def _theta_flux_slopes(self, Pl, Pr, Hf, lam):
+        """Derivatives of :meth:`_theta_flux` with respect to Pl and Pr."""
+        m = self.m
+        H3 = (Hf ** 3)[:, None]
+        D = 0.5 * (Pl + Pr) * H3
+        a_delta = (lam * Hf * m.face_distance)[:, None]
+        g = _fitted(D, a_delta)
+        delta = m.face_distance[:, None]
+        dD = 0.5 * H3 * _fitted_slope(D, a_delta, g) * (Pr - Pl) / delta   # through D
+        dz = m.dzeta[None, :]
+        return (dD - g / delta - (lam * Hf)[:, None]) * dz, (dD + g / delta) * dz
+
     def _zeta_flux(self, Pd, Pu, Hc):
         """Axial flux D (Pu - Pd) / delta dtheta through the face between a cell (Pd) and
         the one above it or the bearing end (Pu)."""
         D = 0.5 * (Pd + Pu) * (Hc ** 3)[:, None]
         return D * (Pu - Pd) / self.dist_z[None, : Pd.shape[1]] * self.m.dtheta[:, None]
 
+    def _zeta_flux_slopes(self, Pd, Pu, Hc):
+        """Derivatives of :meth:`_zeta_flux` with respect to Pd and Pu."""
+        H3 = (Hc ** 3)[:, None]
+        D = 0.5 * (Pd + Pu) * H3
+        dD = 0.5 * H3 * (Pu - Pd)
+        scale = self.m.dtheta[:, None] / self.dist_z[None, : Pd.shape[1]]
+        return (dD - D) * scale, (dD + D) * scale
+
     def _sides(self, P):
         Pf = P.reshape(self.m.n_theta, self.m.n_z)
-        Pl = np.where(self.L >= 0, P[np.maximum(self.L, 0)], self.P_fixed[:, None])
-        Pr = np.where(self.Rr >= 0, P[np.maximum(self.Rr, 0)], self.P_fixed[:, None])
+        L, Rr = self.stencil.left, self.stencil.right
+        Pl = np.where(L >= 0, P[np.maximum(L, 0)], self.P_fixed[:, None])
+        Pr = np.where(Rr >= 0, P[np.maximum(Rr, 0)], self.P_fixed[:, None])
         return Pf, Pl, Pr
 
     def residual(self, P, Hf, Hc, lam):
@@ -390,41 +573,25 @@ class GasFilmState:
         m = self.m
         Pf, Pl, Pr = self._sides(P)
         qt = self._theta_flux(Pl, Pr, Hf, lam)
-        R = np.zeros((m.n_theta, m.n_z), dtype=np.result_type(P, Hf))
-        np.add.at(R, m.face_left[m.face_left >= 0], qt[m.face_left >= 0])
-        np.add.at(R, m.face_right[m.face_right >= 0], -qt[m.face_right >= 0])
+        R = qt[m.east] - qt[m.west]           # out through the east face, in through the west
         Pu = np.concatenate([Pf[:, 1:], np.ones((m.n_theta, 1))], axis=1)
         qz = self._zeta_flux(Pf, Pu, Hc)      # through the face above each cell
         R += qz
         R[:, 1:] -= qz[:, :-1]
         return R.ravel()
 
-    def jacobian(self, P, lam, Hf=None, Hc=None) -> sp.csc_matrix:
-        """Exact Jacobian dR/dP from complex-step derivatives of each face flux."""
+    def jacobian(self, P, lam, Hf=None, Hc=None) -> np.ndarray:
+        """Exact Jacobian dR/dP from the derivatives of each face flux, in the stencil's
+        band storage."""
         m = self.m
         Hf = self.Hf if Hf is None else Hf
         Hc = self.Hc if Hc is None else Hc
         Pf, Pl, Pr = self._sides(P)
-        dql = self._theta_flux(Pl + 1j * _STEP, Pr, Hf, lam).imag / _STEP
-        dqr = self._theta_flux(Pl, Pr + 1j * _STEP, Hf, lam).imag / _STEP
-        rows, cols, vals = [], [], []
-        for side, sign in ((self.L, 1.0), (self.Rr, -1.0)):       # R[left] += q, R[right] -= q
-            for nb, dq in ((self.L, dql), (self.Rr, dqr)):
-                ok = (side >= 0) & (nb >= 0)
-                rows.append(side[ok])
-                cols.append(nb[ok])
-                vals.append(sign * dq[ok])
+        dql, dqr = self._theta_flux_slopes(Pl, Pr, Hf, lam)
         Pu = np.concatenate([Pf[:, 1:], np.ones((m.n_theta, 1))], axis=1)
-        dqd = self._zeta_flux(Pf + 1j * _STEP, Pu, Hc).imag / _STEP
-        dqu = self._zeta_flux(Pf, Pu + 1j * _STEP, Hc).imag / _STEP
-        i = self.idx
-        # R[j] += qz[j]; R[j + 1] -= qz[j]; qz[j] depends on P[j] and P[j + 1] (not the end)
-        rows += [i.ravel(), i[:, :-1].ravel(), i[:, 1:].ravel(), i[:, 1:].ravel()]
-        cols += [i.ravel(), i[:, 1:].ravel(), i[:, :-1].ravel(), i[:, 1:].ravel()]
-        vals += [dqd.ravel(), dqu[:, :-1].ravel(), -dqd[:, :-1].ravel(), -dqu[:, :-1].ravel()]
-        return sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows),
-                                                     np.concatenate(cols))),
-                             shape=(self.n, self.n))
+        dqd, dqu = self._zeta_flux_slopes(Pf, Pu, Hc)
+        return self.stencil.assemble(np.concatenate(
+            [d.ravel() for d in (dql, dqr, -dql, -dqr, dqd, dqu, -dqd, -dqu)]))
 
     def newton(self, lam: float, start: np.ndarray | None, tol: float = 1e-11):
         P = np.ones(self.n) if start is None else np.array(start, dtype=float)
@@ -438,7 +605,7 @@ class GasFilmState:
             if res < tol:
                 return P, it - 1, res
             try:
-                dP = self.linear_solve(self.jacobian(P, lam), -R)
+                dP = self.stencil.solve(self.jacobian(P, lam), -R)
             except np.linalg.LinAlgError:             # singular Jacobian: give up here
                 return None, it, res
             step = 1.0
@@ -457,11 +624,9 @@ class GasFilmState:
         self.J = self.jacobian(P, self.problem.bearing_number)
 
     def _force(self, P: np.ndarray) -> np.ndarray:
-        """Film force on the journal for a dimensionless pressure field (gauge) [N]."""
-        pr, m = self.problem, self.m
-        Pm = (P.reshape(m.n_theta, m.n_z) @ m.dzeta)
-        scale = 2 * pr.ambient_pressure * pr.geometry.radius ** 2
-        return -np.array([Pm @ self.int_cos, Pm @ self.int_sin]) * scale
+        """Film force on the journal [N] for a dimensionless pressure field (gauge),
+        (2,) for a field (n,) or (2, k) for k fields (n, k)."""
+        return self.force_weights @ P
 
     def solution(self, elapsed: float, its: int, res: float) -> GasFilmSolution:
         pr, g, m = self.problem, self.problem.geometry, self.m
@@ -487,9 +652,8 @@ class GasFilmState:
         """K(0) [N/m], the derivative of the steady force (real arithmetic)."""
         with one_blas_thread():
             RH = self._dR_dH()
-            P1 = self.linear_solve(self.J, -RH)
-        return -np.column_stack([self._force(P1[:, k]) for k in range(2)]) \
-            / self.problem.geometry.clearance
+            P1 = self.stencil.solve(self.J, -RH)
+        return -self._force(P1) / self.problem.geometry.clearance
 
     def _dR_dH(self) -> np.ndarray:
         """Directional derivatives of the steady residual for H1 = -cos, -sin (n, 2)."""
@@ -514,18 +678,28 @@ class GasFilmState:
         RH = self._dR_dH()
         H1c = np.column_stack([np.repeat(-self.int_cos / m.dtheta, m.n_z),   # mean H1
                                np.repeat(-self.int_sin / m.dtheta, m.n_z)])
-        Z = np.zeros((gam.size, 2, 2), dtype=complex)
         H0 = np.repeat(self.Hc, m.n_z)
-        # the squeeze term only adds to the diagonal: band J once, shift the diagonal
-        solver = self.banded_solver(self.J)
-        lower, upper, band = solver.band(self.J)
-        diagonal = band[lower + upper].astype(complex)
-        band = band.astype(complex)
-        squeeze = (H0 * self.volume)[solver.order]
-        for n, g in enumerate(gam):
-            band[lower + upper] = diagonal - 2j * lam * g * squeeze
-            rhs = -RH + 2j * lam * g * (self.P * self.volume)[:, None] * H1c
-            P1 = solver.solve((lower, upper, band), rhs)
-            dF = np.column_stack([self._force(P1[:, k]) for k in range(2)])
-            Z[n] = -dF / c
+        # (J - i s S) P1 = steady + i s moving, s = 2 Lambda gamma and S the diagonal of the
+        # squeeze term, is (I - i s J^-1 S) P1 = J^-1 steady + i s J^-1 moving: for many
+        # whirl ratios one real factorisation of J and one Krylov space of J^-1 S, of at most
+        # as many blocks as ratios; a ratio it does not resolve is solved directly (a
+        # complex factorisation of J with the squeeze term). All in the band's order.
+        st = self.stencil
+        squeeze = (H0 * self.volume)[st.order]
+        steady = -RH[st.order]
+        moving = ((self.P * self.volume)[:, None] * H1c)[st.order]
+        weights = self.force_weights[:, st.order]
+        Z = np.zeros((gam.size, 2, 2), dtype=complex)
+        converged = np.zeros(gam.size, dtype=bool)
+        if gam.size >= _KRYLOV_RATIOS:
+            factors = st.factorise(self.J)
+            basis, y, converged = _shifted_solutions(
+                lambda V: st.solve_factored(factors, squeeze[:, None] * V),
+                st.solve_factored(factors, steady), st.solve_factored(factors, moving),
+                2 * lam * gam, gam.size)
+            Z = -np.matmul(weights @ basis, y) / c
+        band = self.J.astype(complex)
+        for n in np.flatnonzero(~converged):
+            band[st.diagonal] = self.J[st.diagonal] - 2j * lam * gam[n] * squeeze
+            Z[n] = -(weights @ st.solve_ordered(band, steady + 2j * lam * gam[n] * moving)) / c
         return Z
