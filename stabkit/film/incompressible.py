@@ -191,15 +191,21 @@ class _Grid:
     inner: np.ndarray            # faces between two cells
     dir_faces: np.ndarray        # faces to a fixed pressure
     dir_cell: np.ndarray         # the cell of each of those
-    dir_mask: np.ndarray         # 1.0 at the faces to a fixed pressure, 0.0 elsewhere
     sides: np.ndarray            # (2, n_faces): the cell before and after each face, or
                                  # n_theta + k for the k-th face's fixed-pressure side
-    dist_z: np.ndarray           # axial distances between centres, the last to the end
+    face_weight: np.ndarray      # (n_faces, n_z): dzeta / face distance (g_t = a_f times it)
+    axial_weight: np.ndarray     # (n_theta, n_z): dtheta / axial distance between centres,
+                                 # the last to the end (g_z = a_c times it)
     h_face: np.ndarray
     h_cell: np.ndarray
+    h_across: np.ndarray         # (n_theta,): the change of h_face across each cell
     dH_face: np.ndarray          # (2, n_faces): dH/dX = -cos, dH/dY = -sin at the faces
     dH_cell: np.ndarray          # (2, n_theta): the same at the cell centres
     dH_across: np.ndarray        # (2, n_theta): the change of dH_face across each cell
+    dg_face: np.ndarray          # (2, n_faces, n_z): dH_face times face_weight
+    dg_axial: np.ndarray         # (2, n_theta, n_z): dH_cell times axial_weight
+    couette_shift: np.ndarray    # (2, n_theta, n_z): -dH_across dzeta, d/dX and d/dY of the
+                                 # Couette right-hand side of a unit s
     force_weights: np.ndarray    # (n, 2): the dimensionless force is force_weights.T @ P
 
     @classmethod
@@ -232,12 +238,16 @@ class _Grid:
         weights = -np.stack([np.outer(int_cos, m.dzeta).ravel(),
                              np.outer(int_sin, m.dzeta).ravel()], axis=1)
         dH_face = -np.stack([np.cos(m.face_theta), np.sin(m.face_theta)])
+        dH_cell = -np.stack([np.cos(m.theta), np.sin(m.theta)])
+        dH_across = dH_face[:, m.east] - dH_face[:, m.west]
+        face_weight = m.dzeta[None, :] / m.face_distance[:, None]
+        axial_weight = m.dtheta[:, None] / dist_z[None, :]
         return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
-                   inner_faces, dir_faces, dir_cell, (~inner).astype(float), sides, dist_z,
-                   h_face,
-                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0), dH_face,
-                   -np.stack([np.cos(m.theta), np.sin(m.theta)]),
-                   dH_face[:, m.east] - dH_face[:, m.west], weights)
+                   inner_faces, dir_faces, dir_cell, sides, face_weight, axial_weight, h_face,
+                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0),
+                   h_face[m.east] - h_face[m.west], dH_face, dH_cell, dH_across,
+                   dH_face[:, :, None] * face_weight, dH_cell[:, :, None] * axial_weight,
+                   -dH_across[:, :, None] * m.dzeta, weights)
 
 
 class _Operator:
@@ -253,24 +263,20 @@ class _Operator:
             raise InputError(f"the journal at eccentricity ({e_x:.4g}, {e_y:.4g}) touches "
                              f"the bore (smallest film thickness {min(Hf.min(), Hc.min()):.3g} "
                              "c).")
-        self.Hf, self.Hc = Hf, Hc
+        self.Hf, self.Hc, self.e = Hf, Hc, (e_x, e_y)
         # flow coefficients 12 G H^3 and their derivatives in H (G = 1/12 when laminar)
         self.a_f, self.da_f = problem.flow_coefficient(Hf, axial=False)
         self.a_c, self.da_c = problem.flow_coefficient(Hc, axial=True)
-        dz, dth = m.dzeta, m.dtheta
         # conductances: theta faces (n_faces, n_z), zeta faces (n_theta, n_z), the last one
         # to the bearing end
-        self.g_t = (self.a_f / m.face_distance)[:, None] * dz[None, :]
-        self.g_z = (self.a_c * dth)[:, None] / grid.dist_z[None, :]
+        self.g_t = self.a_f[:, None] * grid.face_weight
+        self.g_z = gz = self.a_c[:, None] * grid.axial_weight
         # every cell has one west and one east face, each inner or to a fixed pressure
         diag = self.g_t[m.east] + self.g_t[m.west]
-        gi = self.g_t[grid.inner]
-        self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
-        gz = self.g_z
-        diag[:, :-1] += gz[:, :-1]
+        diag += gz
         diag[:, 1:] += gz[:, :-1]
-        diag[:, -1] += gz[:, -1]
-        values = np.concatenate([-gz[:, :-1].ravel(), -gi.ravel()])
+        self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
+        values = -np.concatenate([gz[:, :-1].ravel(), self.g_t[grid.inner].ravel()])
         self.system = ReynoldsMatrix(grid.structure, diag.ravel(), values)
         self.couette = problem.couette
         self.P_fixed = m.face_pressure / problem.pressure_scale
@@ -278,15 +284,17 @@ class _Operator:
 
     def rhs(self, vx: float = 0.0, vy: float = 0.0) -> np.ndarray:
         """b of M P = b for dimensionless journal velocity (dX/dtau, dY/dtau)."""
-        m = self.mesh
-        b = -self.couette * (self.Hf[m.east] - self.Hf[m.west])[:, None] * m.dzeta[None, :]
+        m, grid = self.mesh, self.grid
+        # the film thickness across each cell, linear in the journal position
+        across = grid.h_across + self.e[0] * grid.dH_across[0] + self.e[1] * grid.dH_across[1]
+        b = (-self.couette * across)[:, None] * m.dzeta[None, :]
         if vx or vy:
-            b = b + 2 * self._squeeze(vx, vy)
-        # the fixed pressures through a cell's west and east faces (zero at inner faces)
-        fixed = self.g_t * (self.P_fixed * self.grid.dir_mask)[:, None]
-        fixed = fixed[m.east] + fixed[m.west]
-        fixed[:, -1] += self.g_z[:, -1] * self.P_end
-        return (b + fixed).ravel()
+            b += 2 * self._squeeze(vx, vy)
+        # the fixed pressures through the faces to them and through the bearing end
+        np.add.at(b, self.dir_cell,
+                  self.g_t[self.dir_faces] * self.P_fixed[self.dir_faces][:, None])
+        b[:, -1] += self.g_z[:, -1] * self.P_end
+        return b.ravel()
 
     def _squeeze(self, vx: float, vy: float) -> np.ndarray:
         """-int dH/dtau over each cell (the integral of cos and sin over the cell)."""
@@ -549,17 +557,19 @@ class ReynoldsMatrix:
         kept = s.order[keep]
         if not kept.size:
             return _Solver(kept, np.zeros((1, 0)))
-        place = np.zeros(keep.size, dtype=int)
-        place[keep] = np.arange(kept.size)
-        both = keep[s.lo] & keep[s.hi]
-        lo, hi = place[s.lo[both]], place[s.hi[both]]
-        u = s.bandwidth                 # dropping unknowns narrows the band, if anything
+        n, u = kept.size, s.bandwidth   # dropping unknowns narrows the band, if anything
+        # LAPACK lower band storage (u + 1, n) in Fortran order, held as its transpose
+        # with one more row: entry (row, column) of the factored matrix at
+        # [column, row - column], flat index column * u + row; the entries of dropped
+        # unknowns (placed at n (u + 1), beyond every kept entry) land in the extra row
+        band = np.zeros((n + 1, u + 1))
+        place = np.where(keep, np.cumsum(keep) - 1, n * (u + 1))
+        flat = np.minimum(place[s.lo] * u + place[s.hi], n * (u + 1))
+        band.ravel()[flat] = self.values
         diag = self.diagonal if extra is None else self.diagonal + extra
-        ab = np.zeros((u + 1, kept.size), order="F")     # LAPACK lower band storage
-        ab[0] = diag[kept]
-        ab[hi - lo, lo] = self.values[both]
+        band[:n, 0] = diag[kept]
         with one_blas_thread():
-            cho, info = _DPBTRF(ab, lower=1)
+            cho, info = _DPBTRF(band[:n].T, lower=1, overwrite_ab=1)
         if info != 0:
             raise np.linalg.LinAlgError(f"Reynolds matrix not positive definite "
                                         f"(LAPACK dpbtrf info {info}).")
@@ -756,9 +766,9 @@ class _State:
         op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
         P = self.P.reshape(m.n_theta, m.n_z)
         # d/dX and d/dY of b - M P (axis 0 the direction)
-        r = -pr.couette * grid.dH_across[:, :, None] * m.dzeta
-        dgt = (op.da_f * grid.dH_face / m.face_distance)[:, :, None] * m.dzeta
-        dgz = (op.da_c * grid.dH_cell * m.dtheta)[:, :, None] / grid.dist_z
+        r = pr.couette * grid.couette_shift
+        dgt = op.da_f[:, None] * grid.dg_face
+        dgz = op.da_c[:, None] * grid.dg_axial
         dgz_inner = dgz[:, :, :-1]
         if boundary:
             ratio, ratio_z = self._boundary_ratios()       # 1 at the fixed-pressure faces
