@@ -968,7 +968,7 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
                                  problem.n_theta // 4, max(problem.n_z // 2, 4),
                                  end_pressure=problem.end_pressure, density=problem.density)
         e, rough, _, _ = _equilibrium_position(coarse, W, None, 1e-6, 60)
-        active = _transfer(rough.cav, rough.op.mesh, problem.mesh(*e))
+        active = _transfer(rough, problem.mesh(*e))
     else:                     # half way to the bore, 45 degrees ahead of the load
         a = np.arctan2(W[1], W[0]) + np.pi / 4
         u = np.array([np.cos(a), np.sin(a)])
@@ -1097,13 +1097,31 @@ def _no_equilibrium(force: np.ndarray, load: np.ndarray, eps: float, wall: float
         residual, iterations, position)
 
 
-def _transfer(cavitated: np.ndarray, src: Mesh, mesh: Mesh) -> np.ndarray:
-    """A cavitated set on the grid src carried over to another grid (nearest cell)."""
-    dt = np.abs(mesh.theta[:, None] - src.theta[None, :])     # both span one turn
-    dt = np.minimum(dt, 2 * np.pi - dt)
-    it = np.argmin(dt, axis=1)
-    iz = np.argmin(np.abs(mesh.zeta[:, None] - src.zeta[None, :]), axis=1)
-    return cavitated.reshape(src.n_theta, src.n_z)[np.ix_(it, iz)].ravel()
+def _transfer(state: "_State", mesh: Mesh) -> np.ndarray:
+    """The cavitated set of a solved film carried over to another grid.
+
+    The pressure P, continued into the cavitated cells by minus the multiplier
+    (M P - b) / diag (the active-set test of :func:`_active_set`), is interpolated linearly
+    to the other grid's cell centres, round the bore and along it (held beyond the first
+    and last axial centres); the set is where that is negative. The film boundary then
+    falls between the source grid's centres rather than on its faces, which saves
+    active-set iterations on the other grid.
+    """
+    src, system = state.op.mesh, state.op.system
+    w = system.matvec(state.P) - state.b
+    phi = np.where(state.cav, -w / system.diagonal, state.P).reshape(src.n_theta, src.n_z)
+    ring = np.argsort(src.theta % (2 * np.pi))
+    th = src.theta[ring] % (2 * np.pi)
+    th = np.concatenate([th[-1:] - 2 * np.pi, th, th[:1] + 2 * np.pi])   # one turn round
+    phi = phi[np.concatenate([ring[-1:], ring, ring[:1]])]
+    t = mesh.theta % (2 * np.pi)
+    i = np.clip(np.searchsorted(th, t) - 1, 0, th.size - 2)
+    f = ((t - th[i]) / (th[i + 1] - th[i]))[:, None]
+    along = phi[i] * (1 - f) + phi[i + 1] * f                  # (mesh.n_theta, src.n_z)
+    zs = src.zeta
+    k = np.clip(np.searchsorted(zs, mesh.zeta) - 1, 0, zs.size - 2)
+    g = np.clip((mesh.zeta - zs[k]) / (zs[k + 1] - zs[k]), 0.0, 1.0)
+    return (along[:, k] * (1 - g) + along[:, k + 1] * g < 0).ravel()
 
 
 def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
