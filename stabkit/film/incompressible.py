@@ -201,9 +201,9 @@ class _Grid:
     h_across: np.ndarray         # (n_theta,): the change of h_face across each cell
     dH_face: np.ndarray          # (2, n_faces): dH/dX = -cos, dH/dY = -sin at the faces
     dH_cell: np.ndarray          # (2, n_theta): the same at the cell centres
+    dH_west: np.ndarray          # (2, n_theta, 1): dH_face at each cell's west face
+    dH_east: np.ndarray          # (2, n_theta, 1): and at its east face
     dH_across: np.ndarray        # (2, n_theta): the change of dH_face across each cell
-    dg_face: np.ndarray          # (2, n_faces, n_z): dH_face times face_weight
-    dg_axial: np.ndarray         # (2, n_theta, n_z): dH_cell times axial_weight
     couette_shift: np.ndarray    # (2, n_theta, n_z): -dH_across dzeta, d/dX and d/dY of the
                                  # Couette right-hand side of a unit s
     force_weights: np.ndarray    # (n, 2): the dimensionless force is force_weights.T @ P
@@ -245,8 +245,8 @@ class _Grid:
         return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
                    inner_faces, dir_faces, dir_cell, sides, face_weight, axial_weight, h_face,
                    geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0),
-                   h_face[m.east] - h_face[m.west], dH_face, dH_cell, dH_across,
-                   dH_face[:, :, None] * face_weight, dH_cell[:, :, None] * axial_weight,
+                   h_face[m.east] - h_face[m.west], dH_face, dH_cell,
+                   dH_face[:, m.west, None], dH_face[:, m.east, None], dH_across,
                    -dH_across[:, :, None] * m.dzeta, weights)
 
 
@@ -563,7 +563,8 @@ class ReynoldsMatrix:
         # [column, row - column], flat index column * u + row; the entries of dropped
         # unknowns (placed at n (u + 1), beyond every kept entry) land in the extra row
         band = np.zeros((n + 1, u + 1))
-        place = np.where(keep, np.cumsum(keep) - 1, n * (u + 1))
+        place = np.full(keep.size, n * (u + 1))
+        place[keep] = np.arange(n)
         flat = np.minimum(place[s.lo] * u + place[s.hi], n * (u + 1))
         band.ravel()[flat] = self.values
         diag = self.diagonal if extra is None else self.diagonal + extra
@@ -594,10 +595,11 @@ class _Solver:
         if self.kept.size:
             with one_blas_thread():
                 if b.ndim == 1:
-                    x[self.kept] = _DPBTRS(self.cho, b[self.kept], lower=1)[0]
+                    x[self.kept] = _DPBTRS(self.cho, b[self.kept], lower=1, overwrite_b=1)[0]
                 else:
                     for j in range(b.shape[1]):
-                        x[self.kept, j] = _DPBTRS(self.cho, b[self.kept, j], lower=1)[0]
+                        x[self.kept, j] = _DPBTRS(self.cho, b[self.kept, j], lower=1,
+                                                   overwrite_b=1)[0]
         return x
 
 
@@ -714,33 +716,31 @@ class _State:
         P = self.P.reshape(m.n_theta, m.n_z)
         cav = self.cav.reshape(m.n_theta, m.n_z)
         fl, fr = m.face_left, m.face_right
-        ratio_t = np.ones((fl.size, m.n_z))
-        inner = np.flatnonzero((fl >= 0) & (fr >= 0))
+        inner = self.op.grid.inner
         lc, rc = fl[inner], fr[inner]
-        # rupture in the direction of rotation: left pressurised, right cavitated
-        far = m.face_left[m.west[lc]]
-        ratio_t[inner] = _wall_ratio(P[lc], np.where(far[:, None] >= 0, P[np.maximum(far, 0)],
-                                                     -1.0),
-                                     m.face_distance[m.west[lc]][:, None],
-                                     m.face_distance[inner][:, None],
-                                     ~cav[lc] & cav[rc])
-        # reformation: left cavitated, right pressurised
-        far = m.face_right[m.east[rc]]
-        ref = _wall_ratio(P[rc], np.where(far[:, None] >= 0, P[np.maximum(far, 0)], -1.0),
-                          m.face_distance[m.east[rc]][:, None],
-                          m.face_distance[inner][:, None], cav[lc] & ~cav[rc])
-        ratio_t[inner] = np.where(cav[lc] & ~cav[rc], ref, ratio_t[inner])
-        # axial faces between j and j + 1 (ruptures both ways)
-        ratio_z = np.ones((m.n_theta, m.n_z - 1))
+        # circumferential faces: a rupture in the direction of rotation (left pressurised,
+        # right cavitated) seen from the left cell and the one behind it, a reformation
+        # (left cavitated, right pressurised) from the right cell and the one beyond it
+        rupture, reform = ~cav[lc] & cav[rc], cav[lc] & ~cav[rc]
+        behind, beyond = fl[m.west[lc]], fr[m.east[rc]]
+        far = np.where(rupture, np.where(behind[:, None] >= 0, P[np.maximum(behind, 0)], -1.0),
+                       np.where(beyond[:, None] >= 0, P[np.maximum(beyond, 0)], -1.0))
+        spacing = np.where(rupture, m.face_distance[m.west[lc]][:, None],
+                           m.face_distance[m.east[rc]][:, None])
+        ratio_t = np.ones((fl.size, m.n_z))
+        ratio_t[inner] = _wall_ratio(np.where(rupture, P[lc], P[rc]), far, spacing,
+                                     m.face_distance[inner][:, None], rupture | reform)
+        # axial faces between j and j + 1: a rupture towards the end (j pressurised) seen
+        # from j and j - 1, one towards the mid-plane from j + 1 and j + 2 (none beyond the
+        # first and last cells)
         dz = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
-        if m.n_z > 2:
-            lo = ~cav[:, 1:-1] & cav[:, 2:]          # j pressurised, j + 1 cavitated
-            ratio_z[:, 1:] = _wall_ratio(P[:, 1:-1], P[:, :-2], dz[None, :-1],
-                                         dz[None, 1:], lo)
-            hi = cav[:, :-2] & ~cav[:, 1:-1]         # j cavitated, j + 1 pressurised
-            ratio_z[:, :-1] = np.where(hi, _wall_ratio(P[:, 1:-1], P[:, 2:], dz[None, 1:],
-                                                       dz[None, :-1], hi),
-                                       ratio_z[:, :-1])
+        out, back = ~cav[:, :-1] & cav[:, 1:], cav[:, :-1] & ~cav[:, 1:]
+        none = np.full((m.n_theta, 1), -1.0)
+        far = np.where(out, np.concatenate([none, P[:, :-2]], axis=1),
+                       np.concatenate([P[:, 2:], none], axis=1))
+        spacing = np.where(out, np.concatenate([dz[:1], dz[:-1]]), np.concatenate([dz[1:], dz[-1:]]))
+        ratio_z = _wall_ratio(np.where(out, P[:, :-1], P[:, 1:]), far, spacing, dz[None, :],
+                              out | back)
         return ratio_t, ratio_z
 
     def perturbation(self, boundary: bool = True, feed_follows: bool = False
@@ -765,25 +765,31 @@ class _State:
         """
         op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
         P = self.P.reshape(m.n_theta, m.n_z)
-        # d/dX and d/dY of b - M P (axis 0 the direction)
-        r = pr.couette * grid.couette_shift
-        dgt = op.da_f[:, None] * grid.dg_face
-        dgz = op.da_c[:, None] * grid.dg_axial
-        dgz_inner = dgz[:, :, :-1]
+        # derivatives of the conductances in the film thickness at their faces
+        dg_face = op.da_f[:, None] * grid.face_weight
+        dg_axial = op.da_c[:, None] * grid.axial_weight
+        dg_inner = dg_axial[:, :-1]
         if boundary:
             ratio, ratio_z = self._boundary_ratios()       # 1 at the fixed-pressure faces
-            dgt, dgz_inner = dgt * ratio, dgz_inner * ratio_z
-        # flux change through each face, dg (P_after - P_before): into the cell before it
-        # (whose east face it is), out of the cell after it (whose west face it is)
+            dg_face, dg_inner = dg_face * ratio, dg_inner * ratio_z
+        # flux change through each face per unit change of its film thickness,
+        # dg/dH (P_after - P_before): into the cell before it (whose east face it is), out
+        # of the cell after it (whose west face it is)
         sides = np.empty((m.n_theta + op.dir_faces.size, m.n_z))
         sides[:m.n_theta] = P
         sides[m.n_theta:] = op.P_fixed[op.dir_faces][:, None]
-        dflux = dgt * (sides[grid.sides[1]] - sides[grid.sides[0]])
-        r += dflux[:, m.east] - dflux[:, m.west]
-        dz_flux = dgz_inner * (P[:, 1:] - P[:, :-1])
-        r[:, :, :-1] += dz_flux
-        r[:, :, 1:] -= dz_flux
-        r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
+        flux = dg_face * (sides[grid.sides[1]] - sides[grid.sides[0]])
+        # the same net of each cell's axial faces and bearing end, which all have the film
+        # thickness of the cell centre
+        dz_flux = dg_inner * (P[:, 1:] - P[:, :-1])
+        axial = np.zeros_like(P)
+        axial[:, :-1] += dz_flux
+        axial[:, 1:] -= dz_flux
+        axial[:, -1] += dg_axial[:, -1] * (op.P_end - P[:, -1])
+        # d/dX and d/dY of b - M P (axis 0 the direction), dH/dX = -cos and dH/dY = -sin at
+        # each face and centre
+        r = (pr.couette * grid.couette_shift + grid.dH_east * flux[m.east]
+             - grid.dH_west * flux[m.west] + grid.dH_cell[:, :, None] * axial)
         solver = self.solver
         if boundary:
             g_extra = op.g_t * (ratio - 1.0)                 # 0 at the fixed-pressure faces
