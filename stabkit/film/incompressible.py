@@ -981,13 +981,24 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
         e = 0.5 * contact_radius(problem.geometry, u) * u
 
     first_active = active
+    # the stiffness last computed and the residual of the film it was computed at: a step
+    # with a stiffness from a residual r_K, taken at a residual r, leaves a residual of
+    # about r_K r (Newton's method with an older Jacobian), so that it is kept when that is
+    # far below tol and computed afresh otherwise
+    latest = {}
 
     def evaluate(pos, previous):
         active = previous.cav if previous is not None else first_active
         state = problem._state(*pos, active=active)
-        if load_residual(state.force, W) < tol:     # no step is taken from it
-            return state, None
-        return state, state.perturbation(boundary=False, feed_follows=True)[0]
+
+        def stiffness():
+            res = load_residual(state.force, W)
+            if not latest or latest["residual"] * res >= 0.01 * tol:
+                latest.update(K=state.perturbation(boundary=False, feed_follows=True)[0],
+                              residual=res)
+            return latest["K"]
+
+        return state, stiffness
 
     return newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
 
@@ -1018,7 +1029,8 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     evaluate : callable
         (position / c, previous solution or None) -> (solution with ``force``, K [N/m]);
         K may be None for a solution within ``tol`` of the load (no step is taken from
-        it); may raise InputError or ConvergenceError for a position it cannot solve.
+        it), or a callable returning it, called only when a step is taken from the
+        solution; may raise InputError or ConvergenceError for a position it cannot solve.
     load : ndarray (2,)
         Load on the journal [N].
     start : ndarray (2,)
@@ -1049,6 +1061,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     res = load_residual(sol.force, W)
     if res < tol:
         return e, sol, 0, res
+    K = K() if callable(K) else K
     # the film force is known to round-off of the film's scale |K c|: when no step lowers
     # a residual below that, the journal is at its equilibrium however small the load (a
     # near-centred journal carrying a tiny load)
@@ -1056,6 +1069,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     for it in range(1, max_iterations + 1):
         if res < tol:
             return e, sol, it - 1, res
+        K = K() if callable(K) else K
         step = np.linalg.solve(K * c, sol.force + W)
         eps, wall = float(np.hypot(*e)), contact_radius(geometry, e + step)
         new_eps = float(np.hypot(*(e + step)))
