@@ -1150,8 +1150,8 @@ def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
     n = np.hypot(*e)
     if n == 0:
         return 1.0
-    cos, sin, base = _bore_profile(geometry)
-    proj = (e[0] * cos + e[1] * sin) / n
+    directions, base = _bore_profile(geometry)
+    proj = e @ directions / n
     towards = proj > 0
     return float((base[towards] / proj[towards]).min()) if towards.any() else np.inf
 
@@ -1173,20 +1173,20 @@ def minimum_film_thickness(geometry: BearingGeometry, e_x, e_y):
     float or ndarray
         h_min/c [-], of the shape of e_x.
     """
-    cos, sin, base = _bore_profile(geometry)
+    (cos, sin), base = _bore_profile(geometry)
     ex, ey = np.asarray(e_x, dtype=float), np.asarray(e_y, dtype=float)
     h = (base - ex[..., None] * cos - ey[..., None] * sin).min(axis=-1)
     return float(h) if h.ndim == 0 else h
 
 
 @functools.lru_cache(maxsize=64)
-def _bore_profile(geometry: BearingGeometry) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """cos and sin of the angles on the lobes, and the film thickness of the centred
-    journal there (computed once per bore)."""
+def _bore_profile(geometry: BearingGeometry) -> tuple[np.ndarray, np.ndarray]:
+    """cos and sin of the angles on the lobes (2, k), and the film thickness of the
+    centred journal there (k,) (computed once per bore)."""
     th = _CONTACT_ANGLES
     lobes = geometry.lobe_index(th)
     th, lobes = th[lobes >= 0], lobes[lobes >= 0]
-    return np.cos(th), np.sin(th), geometry.film_thickness(th, lobes, 0.0, 0.0)
+    return np.stack([np.cos(th), np.sin(th)]), geometry.film_thickness(th, lobes, 0.0, 0.0)
 
 
 _CONTACT_ANGLES = np.linspace(0.0, 2 * np.pi, 1441)
