@@ -452,8 +452,8 @@ class ReynoldsProblem:
         c = self.geometry.clearance
         vel = (v_x / (c * self.omega_ref), v_y / (c * self.omega_ref))
         b = op.rhs(*vel)
-        P, cav, solver, its, res = _active_set(op.system, b, active, self.max_iterations)
-        return _State(self, op, P, cav, solver, b, np.array([e_x, e_y], dtype=float), its,
+        P, w, cav, solver, its, res = _active_set(op.system, b, active, self.max_iterations)
+        return _State(self, op, P, w, cav, solver, b, np.array([e_x, e_y], dtype=float), its,
                       res, time.perf_counter() - t0)
 
 
@@ -617,7 +617,7 @@ def _active_set(system: ReynoldsMatrix, b: np.ndarray, active: np.ndarray | None
         w = system.matvec(P) - b
         new = (w - diag * P) > 0        # cavitated: multiplier wins over pressure
         if np.array_equal(new, cav):
-            return P, cav, solver, it, _complementarity(P, w, diag)
+            return P, w, cav, solver, it, _complementarity(P, w, diag)
         key = new.tobytes()
         if key in history:
             break
@@ -640,6 +640,7 @@ class _State:
     problem: ReynoldsProblem
     op: _Operator
     P: np.ndarray
+    w: np.ndarray                # M P - b: zero where pressurised, >= 0 where cavitated
     cav: np.ndarray
     solver: _Solver
     b: np.ndarray
@@ -764,14 +765,51 @@ class _State:
         method for the static equilibrium wants. It changes no other bore.
         """
         op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
+        ratios = self._boundary_ratios() if boundary else None  # 1 at fixed-pressure faces
+        r = self._position_rhs(ratios)
+        solver = self.solver
+        if boundary:
+            ratio, ratio_z = ratios
+            g_extra = op.g_t * (ratio - 1.0)                 # 0 at the fixed-pressure faces
+            extra = g_extra[m.east] + g_extra[m.west]
+            gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
+            extra[:, :-1] += gz_extra
+            extra[:, 1:] += gz_extra
+            extra = extra.ravel() * ~self.cav
+            if np.any(extra):
+                solver = op.system.factor(self.cav, extra)
+        # the squeeze right-hand sides of d/dX', d/dY' are 2 int cos, 2 int sin over each
+        # cell: -2 times the force weights
+        adjoint = solver.solve(grid.force_weights)      # zero on the cavitated set
+        c = pr.geometry.clearance
+        K = -(adjoint.T @ r.T) * pr.force_scale / c
+        C = 2 * (adjoint.T @ grid.force_weights) * pr.force_scale / (c * pr.omega_ref)
+        return (self._feed_turning(K) if feed_follows else K), C
+
+    def tangent(self) -> "_Tangent":
+        """The film linearised in the journal position on this solution's cavitated set:
+        dP/dX and dP/dY from two solves, and the static stiffness of :meth:`perturbation`
+        without the film boundary's placement and with the feed line following
+        (``boundary=False, feed_follows=True``), from the same solves."""
+        r = self._position_rhs(None)
+        dP = self.solver.solve(r.T)                     # zero on the cavitated set
+        pr = self.problem
+        c = pr.geometry.clearance
+        K = self._feed_turning(-(self.op.grid.force_weights.T @ dP) * pr.force_scale / c)
+        return _Tangent(self.eccentricity, self.P, dP, self.w, r, self.op.system, K)
+
+    def _position_rhs(self, ratios: tuple[np.ndarray, np.ndarray] | None) -> np.ndarray:
+        """d/dX and d/dY of b - M P at this solution's pressures (2, n), with the film
+        boundary placed by the ratios of :meth:`_boundary_ratios`, or on the cell faces
+        (None)."""
+        op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
         P = self.P.reshape(m.n_theta, m.n_z)
         # derivatives of the conductances in the film thickness at their faces
         dg_face = op.da_f[:, None] * grid.face_weight
         dg_axial = op.da_c[:, None] * grid.axial_weight
         dg_inner = dg_axial[:, :-1]
-        if boundary:
-            ratio, ratio_z = self._boundary_ratios()       # 1 at the fixed-pressure faces
-            dg_face, dg_inner = dg_face * ratio, dg_inner * ratio_z
+        if ratios is not None:
+            dg_face, dg_inner = dg_face * ratios[0], dg_inner * ratios[1]
         # flux change through each face per unit change of its film thickness,
         # dg/dH (P_after - P_before): into the cell before it (whose east face it is), out
         # of the cell after it (whose west face it is)
@@ -786,37 +824,63 @@ class _State:
         axial[:, :-1] += dz_flux
         axial[:, 1:] -= dz_flux
         axial[:, -1] += dg_axial[:, -1] * (op.P_end - P[:, -1])
-        # d/dX and d/dY of b - M P (axis 0 the direction), dH/dX = -cos and dH/dY = -sin at
-        # each face and centre
+        # dH/dX = -cos and dH/dY = -sin at each face and centre (axis 0 the direction)
         r = (pr.couette * grid.couette_shift + grid.dH_east * flux[m.east]
              - grid.dH_west * flux[m.west] + grid.dH_cell[:, :, None] * axial)
-        solver = self.solver
-        if boundary:
-            g_extra = op.g_t * (ratio - 1.0)                 # 0 at the fixed-pressure faces
-            extra = g_extra[m.east] + g_extra[m.west]
-            gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
-            extra[:, :-1] += gz_extra
-            extra[:, 1:] += gz_extra
-            extra = extra.ravel() * ~self.cav
-            if np.any(extra):
-                solver = op.system.factor(self.cav, extra)
-        # the squeeze right-hand sides of d/dX', d/dY' are 2 int cos, 2 int sin over each
-        # cell: -2 times the force weights
-        adjoint = solver.solve(grid.force_weights)      # zero on the cavitated set
+        return r.reshape(2, -1)
+
+    def _feed_turning(self, K: np.ndarray) -> np.ndarray:
+        """The stiffness K [N/m] with the turning of the feed line of a bore fed at its
+        largest film added (unchanged for other bores and a centred journal)."""
+        pr, e = self.problem, self.eccentricity
+        if not pr.geometry.feed_at_max_film or np.hypot(*e) == 0:
+            return K
+        # the feed line turns with the journal: a tangential displacement turns the
+        # whole film of the plain bore, dF/dt = J F / |e|; a radial one does not
         c = pr.geometry.clearance
-        K = -(adjoint.T @ r.reshape(2, -1).T) * pr.force_scale / c
-        C = 2 * (adjoint.T @ grid.force_weights) * pr.force_scale / (c * pr.omega_ref)
-        e = self.eccentricity
-        if feed_follows and pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
-            # the feed line turns with the journal: a tangential displacement turns the
-            # whole film of the plain bore, dF/dt = J F / |e|; a radial one does not
-            r = e / np.hypot(*e)
-            t = np.array([-r[1], r[0]])
-            F = self._force(self.P) * pr.force_scale
-            dF_dr = -K @ r * c
-            dF_dt = np.array([-F[1], F[0]]) / np.hypot(*e)
-            K = -(np.outer(dF_dr, r) + np.outer(dF_dt, t)) / c
-        return K, C
+        r = e / np.hypot(*e)
+        t = np.array([-r[1], r[0]])
+        F = self._force(self.P) * pr.force_scale
+        dF_dr = -K @ r * c
+        dF_dt = np.array([-F[1], F[0]]) / np.hypot(*e)
+        return -(np.outer(dF_dr, r) + np.outer(dF_dt, t)) / c
+
+
+@dataclass(frozen=True)
+class _Tangent:
+    """A film solution linearised in the journal position (X, Y) = (e_x, e_y) / c.
+
+    Attributes
+    ----------
+    position : ndarray (2,)
+        (X, Y) of the solution [-].
+    P, dP : ndarray (n,) and (n, 2)
+        Dimensionless pressures and their derivatives in X and Y [-].
+    w : ndarray (n,)
+        Multipliers w = M P - b of the Swift-Stieber condition [-].
+    r : ndarray (2, n)
+        d/dX and d/dY of b - M P at the pressures P (M dP = r where pressurised).
+    system : ReynoldsMatrix
+        M at the position.
+    K : ndarray (2, 2)
+        Static stiffness [N/m], the feed line of a bore fed at its largest film following.
+    """
+
+    position: np.ndarray
+    P: np.ndarray
+    dP: np.ndarray
+    w: np.ndarray
+    r: np.ndarray
+    system: "ReynoldsMatrix"
+    K: np.ndarray
+
+    def cavitated(self, position) -> np.ndarray:
+        """The active-set test of the linearised film at another position (X, Y): a
+        cavitated set to start that film's active-set iteration from."""
+        d = np.asarray(position, dtype=float) - self.position
+        dP = self.dP @ d
+        w = self.w + self.system.matvec(dP) - d @ self.r     # w changes by M dP - r
+        return w - self.system.diagonal * (self.P + dP) > 0
 
 
 def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndarray
@@ -981,22 +1045,27 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
         e = 0.5 * contact_radius(problem.geometry, u) * u
 
     first_active = active
-    # the stiffness last computed and the residual of the film it was computed at: a step
-    # with a stiffness from a residual r_K, taken at a residual r, leaves a residual of
-    # about r_K r (Newton's method with an older Jacobian), so that it is kept when that is
-    # far below tol and computed afresh otherwise
+    # the film last linearised (its stiffness and its pressures' derivatives), with its
+    # residual: a step with a stiffness from a residual r_K, taken at a residual r, leaves a
+    # residual of about r_K r (Newton's method with an older Jacobian), so that the
+    # stiffness is kept when that is far below tol and computed afresh otherwise; a trial
+    # position's active-set iteration starts from the linearised film's cavitated set there
     latest = {}
 
     def evaluate(pos, previous):
-        active = previous.cav if previous is not None else first_active
+        if previous is None:
+            active = first_active
+        elif latest["state"] is previous:    # the film linearised from where the step began
+            active = latest["tangent"].cavitated(pos)
+        else:
+            active = previous.cav
         state = problem._state(*pos, active=active)
 
         def stiffness():
             res = load_residual(state.force, W)
             if not latest or latest["residual"] * res >= 0.01 * tol:
-                latest.update(K=state.perturbation(boundary=False, feed_follows=True)[0],
-                              residual=res)
-            return latest["K"]
+                latest.update(tangent=state.tangent(), residual=res, state=state)
+            return latest["tangent"].K
 
         return state, stiffness
 
@@ -1127,9 +1196,9 @@ def _transfer(state: "_State", mesh: Mesh) -> np.ndarray:
     falls between the source grid's centres rather than on its faces, which saves
     active-set iterations on the other grid.
     """
-    src, system = state.op.mesh, state.op.system
-    w = system.matvec(state.P) - state.b
-    phi = np.where(state.cav, -w / system.diagonal, state.P).reshape(src.n_theta, src.n_z)
+    src = state.op.mesh
+    phi = np.where(state.cav, -state.w / state.op.system.diagonal, state.P)
+    phi = phi.reshape(src.n_theta, src.n_z)
     ring = np.argsort(src.theta % (2 * np.pi))
     th = src.theta[ring] % (2 * np.pi)
     th = np.concatenate([th[-1:] - 2 * np.pi, th, th[:1] + 2 * np.pi])   # one turn round
