@@ -739,7 +739,8 @@ class _State:
         none = np.full((m.n_theta, 1), -1.0)
         far = np.where(out, np.concatenate([none, P[:, :-2]], axis=1),
                        np.concatenate([P[:, 2:], none], axis=1))
-        spacing = np.where(out, np.concatenate([dz[:1], dz[:-1]]), np.concatenate([dz[1:], dz[-1:]]))
+        spacing = np.where(out, np.concatenate([dz[:1], dz[:-1]]),
+                           np.concatenate([dz[1:], dz[-1:]]))
         ratio_z = _wall_ratio(np.where(out, P[:, :-1], P[:, 1:]), far, spacing, dz[None, :],
                               out | back)
         return ratio_t, ratio_z
@@ -1009,9 +1010,12 @@ def equilibrium(problem: ReynoldsProblem, load, start=None, tol: float = 1e-10,
     Notes
     -----
     The step solves (K c) de = F + W with K from the linear perturbation of the current
-    film, and is halved until |F + W| decreases and the journal stays clear of the bore.
-    The feed line of a bore fed at its largest film follows the iterates (K includes its
-    turning); the coefficients at the equilibrium hold it fixed in the housing.
+    film (kept from the step before when the two residuals multiply below tol / 100),
+    and is halved until |F + W| decreases and the journal stays clear of the bore; the
+    active-set iteration at a trial position starts from the cavitated set of the film
+    linearised there. The feed line of a bore fed at its largest film follows the iterates
+    (K includes its turning); the coefficients at the equilibrium hold it fixed in the
+    housing.
     """
     with one_blas_thread():
         return _equilibrium(problem, load, start, tol, max_iterations)
