@@ -719,30 +719,31 @@ class _State:
         fl, fr = m.face_left, m.face_right
         inner = self.op.grid.inner
         lc, rc = fl[inner], fr[inner]
-        # circumferential faces: a rupture in the direction of rotation (left pressurised,
-        # right cavitated) seen from the left cell and the one behind it, a reformation
-        # (left cavitated, right pressurised) from the right cell and the one beyond it
-        rupture, reform = ~cav[lc] & cav[rc], cav[lc] & ~cav[rc]
-        behind, beyond = fl[m.west[lc]], fr[m.east[rc]]
-        far = np.where(rupture, np.where(behind[:, None] >= 0, P[np.maximum(behind, 0)], -1.0),
-                       np.where(beyond[:, None] >= 0, P[np.maximum(beyond, 0)], -1.0))
-        spacing = np.where(rupture, m.face_distance[m.west[lc]][:, None],
-                           m.face_distance[m.east[rc]][:, None])
+        # circumferential faces with one side cavitated: a rupture in the direction of
+        # rotation (left pressurised) seen from the left cell and the one behind it, a
+        # reformation (right pressurised) from the right cell and the one beyond it
+        f, j = np.nonzero(cav[lc] != cav[rc])
+        lc, rc = lc[f], rc[f]
+        rupture = ~cav[lc, j]
+        far = np.where(rupture, fl[m.west[lc]], fr[m.east[rc]])
+        spacing = np.where(rupture, m.face_distance[m.west[lc]], m.face_distance[m.east[rc]])
         ratio_t = np.ones((fl.size, m.n_z))
-        ratio_t[inner] = _wall_ratio(np.where(rupture, P[lc], P[rc]), far, spacing,
-                                     m.face_distance[inner][:, None], rupture | reform)
-        # axial faces between j and j + 1: a rupture towards the end (j pressurised) seen
-        # from j and j - 1, one towards the mid-plane from j + 1 and j + 2 (none beyond the
-        # first and last cells)
+        ratio_t[inner[f], j] = _wall_ratio(P[np.where(rupture, lc, rc), j],
+                                           np.where(far >= 0, P[np.maximum(far, 0), j], -1.0),
+                                           spacing, m.face_distance[inner[f]])
+        # axial faces between j and j + 1 with one side cavitated: a rupture towards the
+        # end (j pressurised) seen from j and j - 1, one towards the mid-plane from j + 1
+        # and j + 2 (none beyond the first and last cells)
         dz = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
-        out, back = ~cav[:, :-1] & cav[:, 1:], cav[:, :-1] & ~cav[:, 1:]
-        none = np.full((m.n_theta, 1), -1.0)
-        far = np.where(out, np.concatenate([none, P[:, :-2]], axis=1),
-                       np.concatenate([P[:, 2:], none], axis=1))
-        spacing = np.where(out, np.concatenate([dz[:1], dz[:-1]]),
-                           np.concatenate([dz[1:], dz[-1:]]))
-        ratio_z = _wall_ratio(np.where(out, P[:, :-1], P[:, 1:]), far, spacing, dz[None, :],
-                              out | back)
+        i, j = np.nonzero(cav[:, :-1] != cav[:, 1:])
+        out = ~cav[i, j]
+        far = np.where(out, j - 1, j + 2)
+        has_far = (far >= 0) & (far < m.n_z)
+        spacing = np.where(out, dz[np.maximum(j - 1, 0)], dz[np.minimum(j + 1, dz.size - 1)])
+        ratio_z = np.ones((m.n_theta, m.n_z - 1))
+        ratio_z[i, j] = _wall_ratio(P[i, np.where(out, j, j + 1)],
+                                    np.where(has_far, P[i, np.clip(far, 0, m.n_z - 1)], -1.0),
+                                    spacing, dz[j])
         return ratio_t, ratio_z
 
     def perturbation(self, boundary: bool = True, feed_follows: bool = False
@@ -884,26 +885,22 @@ class _Tangent:
         return w - self.system.diagonal * (self.P + dP) > 0
 
 
-def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndarray
+def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing: np.ndarray, delta: np.ndarray
                 ) -> np.ndarray:
-    """delta / d for a film boundary beyond a pressurised cell (see _boundary_ratios), the
+    """delta / d for film boundaries beyond pressurised cells (see _boundary_ratios), the
     pressure taken quadratic in the distance to the boundary (zero pressure and zero
-    gradient there).
+    gradient there); 1 where that places no boundary within the spacing.
 
     near, far: pressures of the pressurised cell and of the one behind it (a negative far
     value means there is none); spacing: distance between those two; delta: distance to the
-    cavitated cell; rows: where the boundary lies.
+    cavitated cell (all of one shape, one entry per boundary face).
     """
-    out = np.ones(rows.shape)
-    zero = np.zeros(rows.shape)         # broadcasts each to the shape of rows
-    near, far, spacing, delta = ((x + zero)[rows] for x in (near, far, spacing, delta))
     with np.errstate(divide="ignore", invalid="ignore"):
         d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
                                                       - np.sqrt(np.maximum(near, 0)))
     ok = np.isfinite(d) & (far > near) & (near > 0)
     d = np.clip(np.where(ok, d, delta), 0.05 * delta, delta)
-    out[rows] = np.where(ok, delta / d, 1.0)
-    return out
+    return np.where(ok, delta / d, 1.0)
 
 
 def solve_film(geometry: BearingGeometry, viscosity: float, speed: float, e_x: float,
