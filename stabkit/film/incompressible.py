@@ -191,15 +191,21 @@ class _Grid:
     inner: np.ndarray            # faces between two cells
     dir_faces: np.ndarray        # faces to a fixed pressure
     dir_cell: np.ndarray         # the cell of each of those
-    dir_mask: np.ndarray         # 1.0 at the faces to a fixed pressure, 0.0 elsewhere
     sides: np.ndarray            # (2, n_faces): the cell before and after each face, or
                                  # n_theta + k for the k-th face's fixed-pressure side
-    dist_z: np.ndarray           # axial distances between centres, the last to the end
+    face_weight: np.ndarray      # (n_faces, n_z): dzeta / face distance (g_t = a_f times it)
+    axial_weight: np.ndarray     # (n_theta, n_z): dtheta / axial distance between centres,
+                                 # the last to the end (g_z = a_c times it)
     h_face: np.ndarray
     h_cell: np.ndarray
+    h_across: np.ndarray         # (n_theta,): the change of h_face across each cell
     dH_face: np.ndarray          # (2, n_faces): dH/dX = -cos, dH/dY = -sin at the faces
     dH_cell: np.ndarray          # (2, n_theta): the same at the cell centres
+    dH_west: np.ndarray          # (2, n_theta, 1): dH_face at each cell's west face
+    dH_east: np.ndarray          # (2, n_theta, 1): and at its east face
     dH_across: np.ndarray        # (2, n_theta): the change of dH_face across each cell
+    couette_shift: np.ndarray    # (2, n_theta, n_z): -dH_across dzeta, d/dX and d/dY of the
+                                 # Couette right-hand side of a unit s
     force_weights: np.ndarray    # (n, 2): the dimensionless force is force_weights.T @ P
 
     @classmethod
@@ -232,12 +238,16 @@ class _Grid:
         weights = -np.stack([np.outer(int_cos, m.dzeta).ravel(),
                              np.outer(int_sin, m.dzeta).ravel()], axis=1)
         dH_face = -np.stack([np.cos(m.face_theta), np.sin(m.face_theta)])
+        dH_cell = -np.stack([np.cos(m.theta), np.sin(m.theta)])
+        dH_across = dH_face[:, m.east] - dH_face[:, m.west]
+        face_weight = m.dzeta[None, :] / m.face_distance[:, None]
+        axial_weight = m.dtheta[:, None] / dist_z[None, :]
         return cls(m, MatrixStructure.ordered(couplings, m.size, nz if wraps else None),
-                   inner_faces, dir_faces, dir_cell, (~inner).astype(float), sides, dist_z,
-                   h_face,
-                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0), dH_face,
-                   -np.stack([np.cos(m.theta), np.sin(m.theta)]),
-                   dH_face[:, m.east] - dH_face[:, m.west], weights)
+                   inner_faces, dir_faces, dir_cell, sides, face_weight, axial_weight, h_face,
+                   geometry.film_thickness(m.theta, m.lobe, 0.0, 0.0),
+                   h_face[m.east] - h_face[m.west], dH_face, dH_cell,
+                   dH_face[:, m.west, None], dH_face[:, m.east, None], dH_across,
+                   -dH_across[:, :, None] * m.dzeta, weights)
 
 
 class _Operator:
@@ -253,24 +263,20 @@ class _Operator:
             raise InputError(f"the journal at eccentricity ({e_x:.4g}, {e_y:.4g}) touches "
                              f"the bore (smallest film thickness {min(Hf.min(), Hc.min()):.3g} "
                              "c).")
-        self.Hf, self.Hc = Hf, Hc
+        self.Hf, self.Hc, self.e = Hf, Hc, (e_x, e_y)
         # flow coefficients 12 G H^3 and their derivatives in H (G = 1/12 when laminar)
         self.a_f, self.da_f = problem.flow_coefficient(Hf, axial=False)
         self.a_c, self.da_c = problem.flow_coefficient(Hc, axial=True)
-        dz, dth = m.dzeta, m.dtheta
         # conductances: theta faces (n_faces, n_z), zeta faces (n_theta, n_z), the last one
         # to the bearing end
-        self.g_t = (self.a_f / m.face_distance)[:, None] * dz[None, :]
-        self.g_z = (self.a_c * dth)[:, None] / grid.dist_z[None, :]
+        self.g_t = self.a_f[:, None] * grid.face_weight
+        self.g_z = gz = self.a_c[:, None] * grid.axial_weight
         # every cell has one west and one east face, each inner or to a fixed pressure
         diag = self.g_t[m.east] + self.g_t[m.west]
-        gi = self.g_t[grid.inner]
-        self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
-        gz = self.g_z
-        diag[:, :-1] += gz[:, :-1]
+        diag += gz
         diag[:, 1:] += gz[:, :-1]
-        diag[:, -1] += gz[:, -1]
-        values = np.concatenate([-gz[:, :-1].ravel(), -gi.ravel()])
+        self.dir_faces, self.dir_cell = grid.dir_faces, grid.dir_cell
+        values = -np.concatenate([gz[:, :-1].ravel(), self.g_t[grid.inner].ravel()])
         self.system = ReynoldsMatrix(grid.structure, diag.ravel(), values)
         self.couette = problem.couette
         self.P_fixed = m.face_pressure / problem.pressure_scale
@@ -278,15 +284,17 @@ class _Operator:
 
     def rhs(self, vx: float = 0.0, vy: float = 0.0) -> np.ndarray:
         """b of M P = b for dimensionless journal velocity (dX/dtau, dY/dtau)."""
-        m = self.mesh
-        b = -self.couette * (self.Hf[m.east] - self.Hf[m.west])[:, None] * m.dzeta[None, :]
+        m, grid = self.mesh, self.grid
+        # the film thickness across each cell, linear in the journal position
+        across = grid.h_across + self.e[0] * grid.dH_across[0] + self.e[1] * grid.dH_across[1]
+        b = (-self.couette * across)[:, None] * m.dzeta[None, :]
         if vx or vy:
-            b = b + 2 * self._squeeze(vx, vy)
-        # the fixed pressures through a cell's west and east faces (zero at inner faces)
-        fixed = self.g_t * (self.P_fixed * self.grid.dir_mask)[:, None]
-        fixed = fixed[m.east] + fixed[m.west]
-        fixed[:, -1] += self.g_z[:, -1] * self.P_end
-        return (b + fixed).ravel()
+            b += 2 * self._squeeze(vx, vy)
+        # the fixed pressures through the faces to them and through the bearing end
+        np.add.at(b, self.dir_cell,
+                  self.g_t[self.dir_faces] * self.P_fixed[self.dir_faces][:, None])
+        b[:, -1] += self.g_z[:, -1] * self.P_end
+        return b.ravel()
 
     def _squeeze(self, vx: float, vy: float) -> np.ndarray:
         """-int dH/dtau over each cell (the integral of cos and sin over the cell)."""
@@ -444,8 +452,8 @@ class ReynoldsProblem:
         c = self.geometry.clearance
         vel = (v_x / (c * self.omega_ref), v_y / (c * self.omega_ref))
         b = op.rhs(*vel)
-        P, cav, solver, its, res = _active_set(op.system, b, active, self.max_iterations)
-        return _State(self, op, P, cav, solver, b, np.array([e_x, e_y], dtype=float), its,
+        P, w, cav, solver, its, res = _active_set(op.system, b, active, self.max_iterations)
+        return _State(self, op, P, w, cav, solver, b, np.array([e_x, e_y], dtype=float), its,
                       res, time.perf_counter() - t0)
 
 
@@ -549,17 +557,20 @@ class ReynoldsMatrix:
         kept = s.order[keep]
         if not kept.size:
             return _Solver(kept, np.zeros((1, 0)))
-        place = np.zeros(keep.size, dtype=int)
-        place[keep] = np.arange(kept.size)
-        both = keep[s.lo] & keep[s.hi]
-        lo, hi = place[s.lo[both]], place[s.hi[both]]
-        u = s.bandwidth                 # dropping unknowns narrows the band, if anything
+        n, u = kept.size, s.bandwidth   # dropping unknowns narrows the band, if anything
+        # LAPACK lower band storage (u + 1, n) in Fortran order, held as its transpose
+        # with one more row: entry (row, column) of the factored matrix at
+        # [column, row - column], flat index column * u + row; the entries of dropped
+        # unknowns (placed at n (u + 1), beyond every kept entry) land in the extra row
+        band = np.zeros((n + 1, u + 1))
+        place = np.full(keep.size, n * (u + 1))
+        place[keep] = np.arange(n)
+        flat = np.minimum(place[s.lo] * u + place[s.hi], n * (u + 1))
+        band.ravel()[flat] = self.values
         diag = self.diagonal if extra is None else self.diagonal + extra
-        ab = np.zeros((u + 1, kept.size), order="F")     # LAPACK lower band storage
-        ab[0] = diag[kept]
-        ab[hi - lo, lo] = self.values[both]
+        band[:n, 0] = diag[kept]
         with one_blas_thread():
-            cho, info = _DPBTRF(ab, lower=1)
+            cho, info = _DPBTRF(band[:n].T, lower=1, overwrite_ab=1)
         if info != 0:
             raise np.linalg.LinAlgError(f"Reynolds matrix not positive definite "
                                         f"(LAPACK dpbtrf info {info}).")
@@ -584,10 +595,11 @@ class _Solver:
         if self.kept.size:
             with one_blas_thread():
                 if b.ndim == 1:
-                    x[self.kept] = _DPBTRS(self.cho, b[self.kept], lower=1)[0]
+                    x[self.kept] = _DPBTRS(self.cho, b[self.kept], lower=1, overwrite_b=1)[0]
                 else:
                     for j in range(b.shape[1]):
-                        x[self.kept, j] = _DPBTRS(self.cho, b[self.kept, j], lower=1)[0]
+                        x[self.kept, j] = _DPBTRS(self.cho, b[self.kept, j], lower=1,
+                                                   overwrite_b=1)[0]
         return x
 
 
@@ -605,7 +617,7 @@ def _active_set(system: ReynoldsMatrix, b: np.ndarray, active: np.ndarray | None
         w = system.matvec(P) - b
         new = (w - diag * P) > 0        # cavitated: multiplier wins over pressure
         if np.array_equal(new, cav):
-            return P, cav, solver, it, _complementarity(P, w, diag)
+            return P, w, cav, solver, it, _complementarity(P, w, diag)
         key = new.tobytes()
         if key in history:
             break
@@ -628,6 +640,7 @@ class _State:
     problem: ReynoldsProblem
     op: _Operator
     P: np.ndarray
+    w: np.ndarray                # M P - b: zero where pressurised, >= 0 where cavitated
     cav: np.ndarray
     solver: _Solver
     b: np.ndarray
@@ -704,33 +717,33 @@ class _State:
         P = self.P.reshape(m.n_theta, m.n_z)
         cav = self.cav.reshape(m.n_theta, m.n_z)
         fl, fr = m.face_left, m.face_right
-        ratio_t = np.ones((fl.size, m.n_z))
-        inner = np.flatnonzero((fl >= 0) & (fr >= 0))
+        inner = self.op.grid.inner
         lc, rc = fl[inner], fr[inner]
-        # rupture in the direction of rotation: left pressurised, right cavitated
-        far = m.face_left[m.west[lc]]
-        ratio_t[inner] = _wall_ratio(P[lc], np.where(far[:, None] >= 0, P[np.maximum(far, 0)],
-                                                     -1.0),
-                                     m.face_distance[m.west[lc]][:, None],
-                                     m.face_distance[inner][:, None],
-                                     ~cav[lc] & cav[rc])
-        # reformation: left cavitated, right pressurised
-        far = m.face_right[m.east[rc]]
-        ref = _wall_ratio(P[rc], np.where(far[:, None] >= 0, P[np.maximum(far, 0)], -1.0),
-                          m.face_distance[m.east[rc]][:, None],
-                          m.face_distance[inner][:, None], cav[lc] & ~cav[rc])
-        ratio_t[inner] = np.where(cav[lc] & ~cav[rc], ref, ratio_t[inner])
-        # axial faces between j and j + 1 (ruptures both ways)
-        ratio_z = np.ones((m.n_theta, m.n_z - 1))
+        # circumferential faces with one side cavitated: a rupture in the direction of
+        # rotation (left pressurised) seen from the left cell and the one behind it, a
+        # reformation (right pressurised) from the right cell and the one beyond it
+        f, j = np.nonzero(cav[lc] != cav[rc])
+        lc, rc = lc[f], rc[f]
+        rupture = ~cav[lc, j]
+        far = np.where(rupture, fl[m.west[lc]], fr[m.east[rc]])
+        spacing = np.where(rupture, m.face_distance[m.west[lc]], m.face_distance[m.east[rc]])
+        ratio_t = np.ones((fl.size, m.n_z))
+        ratio_t[inner[f], j] = _wall_ratio(P[np.where(rupture, lc, rc), j],
+                                           np.where(far >= 0, P[np.maximum(far, 0), j], -1.0),
+                                           spacing, m.face_distance[inner[f]])
+        # axial faces between j and j + 1 with one side cavitated: a rupture towards the
+        # end (j pressurised) seen from j and j - 1, one towards the mid-plane from j + 1
+        # and j + 2 (none beyond the first and last cells)
         dz = 0.5 * (m.dzeta[:-1] + m.dzeta[1:])
-        if m.n_z > 2:
-            lo = ~cav[:, 1:-1] & cav[:, 2:]          # j pressurised, j + 1 cavitated
-            ratio_z[:, 1:] = _wall_ratio(P[:, 1:-1], P[:, :-2], dz[None, :-1],
-                                         dz[None, 1:], lo)
-            hi = cav[:, :-2] & ~cav[:, 1:-1]         # j cavitated, j + 1 pressurised
-            ratio_z[:, :-1] = np.where(hi, _wall_ratio(P[:, 1:-1], P[:, 2:], dz[None, 1:],
-                                                       dz[None, :-1], hi),
-                                       ratio_z[:, :-1])
+        i, j = np.nonzero(cav[:, :-1] != cav[:, 1:])
+        out = ~cav[i, j]
+        far = np.where(out, j - 1, j + 2)
+        has_far = (far >= 0) & (far < m.n_z)
+        spacing = np.where(out, dz[np.maximum(j - 1, 0)], dz[np.minimum(j + 1, dz.size - 1)])
+        ratio_z = np.ones((m.n_theta, m.n_z - 1))
+        ratio_z[i, j] = _wall_ratio(P[i, np.where(out, j, j + 1)],
+                                    np.where(has_far, P[i, np.clip(far, 0, m.n_z - 1)], -1.0),
+                                    spacing, dz[j])
         return ratio_t, ratio_z
 
     def perturbation(self, boundary: bool = True, feed_follows: bool = False
@@ -754,28 +767,11 @@ class _State:
         method for the static equilibrium wants. It changes no other bore.
         """
         op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
-        P = self.P.reshape(m.n_theta, m.n_z)
-        # d/dX and d/dY of b - M P (axis 0 the direction)
-        r = -pr.couette * grid.dH_across[:, :, None] * m.dzeta
-        dgt = (op.da_f * grid.dH_face / m.face_distance)[:, :, None] * m.dzeta
-        dgz = (op.da_c * grid.dH_cell * m.dtheta)[:, :, None] / grid.dist_z
-        dgz_inner = dgz[:, :, :-1]
-        if boundary:
-            ratio, ratio_z = self._boundary_ratios()       # 1 at the fixed-pressure faces
-            dgt, dgz_inner = dgt * ratio, dgz_inner * ratio_z
-        # flux change through each face, dg (P_after - P_before): into the cell before it
-        # (whose east face it is), out of the cell after it (whose west face it is)
-        sides = np.empty((m.n_theta + op.dir_faces.size, m.n_z))
-        sides[:m.n_theta] = P
-        sides[m.n_theta:] = op.P_fixed[op.dir_faces][:, None]
-        dflux = dgt * (sides[grid.sides[1]] - sides[grid.sides[0]])
-        r += dflux[:, m.east] - dflux[:, m.west]
-        dz_flux = dgz_inner * (P[:, 1:] - P[:, :-1])
-        r[:, :, :-1] += dz_flux
-        r[:, :, 1:] -= dz_flux
-        r[:, :, -1] += dgz[:, :, -1] * (op.P_end - P[:, -1])
+        ratios = self._boundary_ratios() if boundary else None  # 1 at fixed-pressure faces
+        r = self._position_rhs(ratios)
         solver = self.solver
         if boundary:
+            ratio, ratio_z = ratios
             g_extra = op.g_t * (ratio - 1.0)                 # 0 at the fixed-pressure faces
             extra = g_extra[m.east] + g_extra[m.west]
             gz_extra = op.g_z[:, :-1] * (ratio_z - 1.0)
@@ -788,41 +784,123 @@ class _State:
         # cell: -2 times the force weights
         adjoint = solver.solve(grid.force_weights)      # zero on the cavitated set
         c = pr.geometry.clearance
-        K = -(adjoint.T @ r.reshape(2, -1).T) * pr.force_scale / c
+        K = -(adjoint.T @ r.T) * pr.force_scale / c
         C = 2 * (adjoint.T @ grid.force_weights) * pr.force_scale / (c * pr.omega_ref)
-        e = self.eccentricity
-        if feed_follows and pr.geometry.feed_at_max_film and np.hypot(*e) > 0:
-            # the feed line turns with the journal: a tangential displacement turns the
-            # whole film of the plain bore, dF/dt = J F / |e|; a radial one does not
-            r = e / np.hypot(*e)
-            t = np.array([-r[1], r[0]])
-            F = self._force(self.P) * pr.force_scale
-            dF_dr = -K @ r * c
-            dF_dt = np.array([-F[1], F[0]]) / np.hypot(*e)
-            K = -(np.outer(dF_dr, r) + np.outer(dF_dt, t)) / c
-        return K, C
+        return (self._feed_turning(K) if feed_follows else K), C
+
+    def tangent(self) -> "_Tangent":
+        """The film linearised in the journal position on this solution's cavitated set:
+        dP/dX and dP/dY from two solves, and the static stiffness of :meth:`perturbation`
+        without the film boundary's placement and with the feed line following
+        (``boundary=False, feed_follows=True``), from the same solves."""
+        r = self._position_rhs(None)
+        dP = self.solver.solve(r.T)                     # zero on the cavitated set
+        pr = self.problem
+        c = pr.geometry.clearance
+        K = self._feed_turning(-(self.op.grid.force_weights.T @ dP) * pr.force_scale / c)
+        return _Tangent(self.eccentricity, self.P, dP, self.w, r, self.op.system, K)
+
+    def _position_rhs(self, ratios: tuple[np.ndarray, np.ndarray] | None) -> np.ndarray:
+        """d/dX and d/dY of b - M P at this solution's pressures (2, n), with the film
+        boundary placed by the ratios of :meth:`_boundary_ratios`, or on the cell faces
+        (None)."""
+        op, m, pr, grid = self.op, self.op.mesh, self.problem, self.op.grid
+        P = self.P.reshape(m.n_theta, m.n_z)
+        # derivatives of the conductances in the film thickness at their faces
+        dg_face = op.da_f[:, None] * grid.face_weight
+        dg_axial = op.da_c[:, None] * grid.axial_weight
+        dg_inner = dg_axial[:, :-1]
+        if ratios is not None:
+            dg_face, dg_inner = dg_face * ratios[0], dg_inner * ratios[1]
+        # flux change through each face per unit change of its film thickness,
+        # dg/dH (P_after - P_before): into the cell before it (whose east face it is), out
+        # of the cell after it (whose west face it is)
+        sides = np.empty((m.n_theta + op.dir_faces.size, m.n_z))
+        sides[:m.n_theta] = P
+        sides[m.n_theta:] = op.P_fixed[op.dir_faces][:, None]
+        flux = dg_face * (sides[grid.sides[1]] - sides[grid.sides[0]])
+        # the same net of each cell's axial faces and bearing end, which all have the film
+        # thickness of the cell centre
+        dz_flux = dg_inner * (P[:, 1:] - P[:, :-1])
+        axial = np.zeros_like(P)
+        axial[:, :-1] += dz_flux
+        axial[:, 1:] -= dz_flux
+        axial[:, -1] += dg_axial[:, -1] * (op.P_end - P[:, -1])
+        # dH/dX = -cos and dH/dY = -sin at each face and centre (axis 0 the direction)
+        r = (pr.couette * grid.couette_shift + grid.dH_east * flux[m.east]
+             - grid.dH_west * flux[m.west] + grid.dH_cell[:, :, None] * axial)
+        return r.reshape(2, -1)
+
+    def _feed_turning(self, K: np.ndarray) -> np.ndarray:
+        """The stiffness K [N/m] with the turning of the feed line of a bore fed at its
+        largest film added (unchanged for other bores and a centred journal)."""
+        pr, e = self.problem, self.eccentricity
+        if not pr.geometry.feed_at_max_film or np.hypot(*e) == 0:
+            return K
+        # the feed line turns with the journal: a tangential displacement turns the
+        # whole film of the plain bore, dF/dt = J F / |e|; a radial one does not
+        c = pr.geometry.clearance
+        r = e / np.hypot(*e)
+        t = np.array([-r[1], r[0]])
+        F = self._force(self.P) * pr.force_scale
+        dF_dr = -K @ r * c
+        dF_dt = np.array([-F[1], F[0]]) / np.hypot(*e)
+        return -(np.outer(dF_dr, r) + np.outer(dF_dt, t)) / c
 
 
-def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing, delta, rows: np.ndarray
+@dataclass(frozen=True)
+class _Tangent:
+    """A film solution linearised in the journal position (X, Y) = (e_x, e_y) / c.
+
+    Attributes
+    ----------
+    position : ndarray (2,)
+        (X, Y) of the solution [-].
+    P, dP : ndarray (n,) and (n, 2)
+        Dimensionless pressures and their derivatives in X and Y [-].
+    w : ndarray (n,)
+        Multipliers w = M P - b of the Swift-Stieber condition [-].
+    r : ndarray (2, n)
+        d/dX and d/dY of b - M P at the pressures P (M dP = r where pressurised).
+    system : ReynoldsMatrix
+        M at the position.
+    K : ndarray (2, 2)
+        Static stiffness [N/m], the feed line of a bore fed at its largest film following.
+    """
+
+    position: np.ndarray
+    P: np.ndarray
+    dP: np.ndarray
+    w: np.ndarray
+    r: np.ndarray
+    system: "ReynoldsMatrix"
+    K: np.ndarray
+
+    def cavitated(self, position) -> np.ndarray:
+        """The active-set test of the linearised film at another position (X, Y): a
+        cavitated set to start that film's active-set iteration from."""
+        d = np.asarray(position, dtype=float) - self.position
+        dP = self.dP @ d
+        w = self.w + self.system.matvec(dP) - d @ self.r     # w changes by M dP - r
+        return w - self.system.diagonal * (self.P + dP) > 0
+
+
+def _wall_ratio(near: np.ndarray, far: np.ndarray, spacing: np.ndarray, delta: np.ndarray
                 ) -> np.ndarray:
-    """delta / d for a film boundary beyond a pressurised cell (see _boundary_ratios), the
+    """delta / d for film boundaries beyond pressurised cells (see _boundary_ratios), the
     pressure taken quadratic in the distance to the boundary (zero pressure and zero
-    gradient there).
+    gradient there); 1 where that places no boundary within the spacing.
 
     near, far: pressures of the pressurised cell and of the one behind it (a negative far
     value means there is none); spacing: distance between those two; delta: distance to the
-    cavitated cell; rows: where the boundary lies.
+    cavitated cell (all of one shape, one entry per boundary face).
     """
-    out = np.ones(rows.shape)
-    zero = np.zeros(rows.shape)         # broadcasts each to the shape of rows
-    near, far, spacing, delta = ((x + zero)[rows] for x in (near, far, spacing, delta))
     with np.errstate(divide="ignore", invalid="ignore"):
         d = spacing * np.sqrt(np.maximum(near, 0)) / (np.sqrt(np.maximum(far, 0))
                                                       - np.sqrt(np.maximum(near, 0)))
     ok = np.isfinite(d) & (far > near) & (near > 0)
     d = np.clip(np.where(ok, d, delta), 0.05 * delta, delta)
-    out[rows] = np.where(ok, delta / d, 1.0)
-    return out
+    return np.where(ok, delta / d, 1.0)
 
 
 def solve_film(geometry: BearingGeometry, viscosity: float, speed: float, e_x: float,
@@ -929,9 +1007,12 @@ def equilibrium(problem: ReynoldsProblem, load, start=None, tol: float = 1e-10,
     Notes
     -----
     The step solves (K c) de = F + W with K from the linear perturbation of the current
-    film, and is halved until |F + W| decreases and the journal stays clear of the bore.
-    The feed line of a bore fed at its largest film follows the iterates (K includes its
-    turning); the coefficients at the equilibrium hold it fixed in the housing.
+    film (kept from the step before when the two residuals multiply below tol / 100),
+    and is halved until |F + W| decreases and the journal stays clear of the bore; the
+    active-set iteration at a trial position starts from the cavitated set of the film
+    linearised there. The feed line of a bore fed at its largest film follows the iterates
+    (K includes its turning); the coefficients at the equilibrium hold it fixed in the
+    housing.
     """
     with one_blas_thread():
         return _equilibrium(problem, load, start, tol, max_iterations)
@@ -958,20 +1039,36 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
                                  problem.n_theta // 4, max(problem.n_z // 2, 4),
                                  end_pressure=problem.end_pressure, density=problem.density)
         e, rough, _, _ = _equilibrium_position(coarse, W, None, 1e-6, 60)
-        active = _transfer(rough.cav, rough.op.mesh, problem.mesh(*e))
+        active = _transfer(rough, problem.mesh(*e))
     else:                     # half way to the bore, 45 degrees ahead of the load
         a = np.arctan2(W[1], W[0]) + np.pi / 4
         u = np.array([np.cos(a), np.sin(a)])
         e = 0.5 * contact_radius(problem.geometry, u) * u
 
     first_active = active
+    # the film last linearised (its stiffness and its pressures' derivatives), with its
+    # residual: a step with a stiffness from a residual r_K, taken at a residual r, leaves a
+    # residual of about r_K r (Newton's method with an older Jacobian), so that the
+    # stiffness is kept when that is far below tol and computed afresh otherwise; a trial
+    # position's active-set iteration starts from the linearised film's cavitated set there
+    latest = {}
 
     def evaluate(pos, previous):
-        active = previous.cav if previous is not None else first_active
+        if previous is None:
+            active = first_active
+        elif latest["state"] is previous:    # the film linearised from where the step began
+            active = latest["tangent"].cavitated(pos)
+        else:
+            active = previous.cav
         state = problem._state(*pos, active=active)
-        if load_residual(state.force, W) < tol:     # no step is taken from it
-            return state, None
-        return state, state.perturbation(boundary=False, feed_follows=True)[0]
+
+        def stiffness():
+            res = load_residual(state.force, W)
+            if not latest or latest["residual"] * res >= 0.01 * tol:
+                latest.update(tangent=state.tangent(), residual=res, state=state)
+            return latest["tangent"].K
+
+        return state, stiffness
 
     return newton_journal(evaluate, W, e, problem.geometry, tol, max_iterations)
 
@@ -1002,7 +1099,8 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     evaluate : callable
         (position / c, previous solution or None) -> (solution with ``force``, K [N/m]);
         K may be None for a solution within ``tol`` of the load (no step is taken from
-        it); may raise InputError or ConvergenceError for a position it cannot solve.
+        it), or a callable returning it, called only when a step is taken from the
+        solution; may raise InputError or ConvergenceError for a position it cannot solve.
     load : ndarray (2,)
         Load on the journal [N].
     start : ndarray (2,)
@@ -1033,6 +1131,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     res = load_residual(sol.force, W)
     if res < tol:
         return e, sol, 0, res
+    K = K() if callable(K) else K
     # the film force is known to round-off of the film's scale |K c|: when no step lowers
     # a residual below that, the journal is at its equilibrium however small the load (a
     # near-centred journal carrying a tiny load)
@@ -1040,6 +1139,7 @@ def newton_journal(evaluate, load: np.ndarray, start: np.ndarray, geometry: Bear
     for it in range(1, max_iterations + 1):
         if res < tol:
             return e, sol, it - 1, res
+        K = K() if callable(K) else K
         step = np.linalg.solve(K * c, sol.force + W)
         eps, wall = float(np.hypot(*e)), contact_radius(geometry, e + step)
         new_eps = float(np.hypot(*(e + step)))
@@ -1087,13 +1187,31 @@ def _no_equilibrium(force: np.ndarray, load: np.ndarray, eps: float, wall: float
         residual, iterations, position)
 
 
-def _transfer(cavitated: np.ndarray, src: Mesh, mesh: Mesh) -> np.ndarray:
-    """A cavitated set on the grid src carried over to another grid (nearest cell)."""
-    dt = np.abs(mesh.theta[:, None] - src.theta[None, :])     # both span one turn
-    dt = np.minimum(dt, 2 * np.pi - dt)
-    it = np.argmin(dt, axis=1)
-    iz = np.argmin(np.abs(mesh.zeta[:, None] - src.zeta[None, :]), axis=1)
-    return cavitated.reshape(src.n_theta, src.n_z)[np.ix_(it, iz)].ravel()
+def _transfer(state: "_State", mesh: Mesh) -> np.ndarray:
+    """The cavitated set of a solved film carried over to another grid.
+
+    The pressure P, continued into the cavitated cells by minus the multiplier
+    (M P - b) / diag (the active-set test of :func:`_active_set`), is interpolated linearly
+    to the other grid's cell centres, round the bore and along it (held beyond the first
+    and last axial centres); the set is where that is negative. The film boundary then
+    falls between the source grid's centres rather than on its faces, which saves
+    active-set iterations on the other grid.
+    """
+    src = state.op.mesh
+    phi = np.where(state.cav, -state.w / state.op.system.diagonal, state.P)
+    phi = phi.reshape(src.n_theta, src.n_z)
+    ring = np.argsort(src.theta % (2 * np.pi))
+    th = src.theta[ring] % (2 * np.pi)
+    th = np.concatenate([th[-1:] - 2 * np.pi, th, th[:1] + 2 * np.pi])   # one turn round
+    phi = phi[np.concatenate([ring[-1:], ring, ring[:1]])]
+    t = mesh.theta % (2 * np.pi)
+    i = np.clip(np.searchsorted(th, t) - 1, 0, th.size - 2)
+    f = ((t - th[i]) / (th[i + 1] - th[i]))[:, None]
+    along = phi[i] * (1 - f) + phi[i + 1] * f                  # (mesh.n_theta, src.n_z)
+    zs = src.zeta
+    k = np.clip(np.searchsorted(zs, mesh.zeta) - 1, 0, zs.size - 2)
+    g = np.clip((mesh.zeta - zs[k]) / (zs[k + 1] - zs[k]), 0.0, 1.0)
+    return (along[:, k] * (1 - g) + along[:, k + 1] * g < 0).ravel()
 
 
 def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
@@ -1102,8 +1220,8 @@ def contact_radius(geometry: BearingGeometry, e: np.ndarray) -> float:
     n = np.hypot(*e)
     if n == 0:
         return 1.0
-    cos, sin, base = _bore_profile(geometry)
-    proj = (e[0] * cos + e[1] * sin) / n
+    directions, base = _bore_profile(geometry)
+    proj = e @ directions / n
     towards = proj > 0
     return float((base[towards] / proj[towards]).min()) if towards.any() else np.inf
 
@@ -1125,20 +1243,20 @@ def minimum_film_thickness(geometry: BearingGeometry, e_x, e_y):
     float or ndarray
         h_min/c [-], of the shape of e_x.
     """
-    cos, sin, base = _bore_profile(geometry)
+    (cos, sin), base = _bore_profile(geometry)
     ex, ey = np.asarray(e_x, dtype=float), np.asarray(e_y, dtype=float)
     h = (base - ex[..., None] * cos - ey[..., None] * sin).min(axis=-1)
     return float(h) if h.ndim == 0 else h
 
 
 @functools.lru_cache(maxsize=64)
-def _bore_profile(geometry: BearingGeometry) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """cos and sin of the angles on the lobes, and the film thickness of the centred
-    journal there (computed once per bore)."""
+def _bore_profile(geometry: BearingGeometry) -> tuple[np.ndarray, np.ndarray]:
+    """cos and sin of the angles on the lobes (2, k), and the film thickness of the
+    centred journal there (k,) (computed once per bore)."""
     th = _CONTACT_ANGLES
     lobes = geometry.lobe_index(th)
     th, lobes = th[lobes >= 0], lobes[lobes >= 0]
-    return np.cos(th), np.sin(th), geometry.film_thickness(th, lobes, 0.0, 0.0)
+    return np.stack([np.cos(th), np.sin(th)]), geometry.film_thickness(th, lobes, 0.0, 0.0)
 
 
 _CONTACT_ANGLES = np.linspace(0.0, 2 * np.pi, 1441)
