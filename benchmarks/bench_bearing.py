@@ -58,14 +58,48 @@ def errors(result: dict, ref: dict) -> dict:
             "C": float(np.abs(C - Cr).max() / np.abs(Cr).max())}
 
 
+ROSS_GRIDS = "40x20x20,60x30x20,60x30x30"   # per land, between its default and fine grids
+
+
 def run_ross(python: str) -> dict:
     script = Path(__file__).with_name("ross_reference.py")
     args = [python, str(script), "--cases", "two_axial_groove", "--D", str(CASE["D"]),
             "--L", str(CASE["L"]), "--c", str(CASE["c"]), "--mu", str(CASE["mu"]),
             "--rpm", str(CASE["rpm"]), "--load", str(CASE["load"]),
-            "--groove-deg", str(CASE["groove_deg"])]
+            "--groove-deg", str(CASE["groove_deg"]), "--grids", ROSS_GRIDS]
     out = subprocess.run(args, capture_output=True, text=True, check=True)
     return json.loads(out.stdout)
+
+
+def ross_at_equal_accuracy(case: dict, ref: dict, ours_errors: dict, t_ours: float) -> None:
+    """Print every ROSS grid against stabkit's reference ``ref`` and against ROSS's own finest grid,
+    and the cheapest ROSS grid whose own discretisation error (its difference from its
+    finest grid, which flatters ROSS: the finest grid has an error of its own) is at most
+    stabkit's default-grid error in eps, attitude, K and C."""
+    grids = [("default_grid", case["default_grid"]), *case["more_grids"].items(),
+             ("fine_grid", case["fine_grid"])]
+    finest = case["fine_grid"]["polished"]
+    finest = summary(finest["eps"], finest["attitude_deg"], finest["K"], finest["C"])
+    equal = None
+    for name, grid in grids:
+        r = grid["polished"]
+        res = summary(r["eps"], r["attitude_deg"], r["K"], r["C"])
+        t = grid["wall_time_s"]["median"]
+        cells = grid["grid_per_land"]
+        own = errors(res, finest)
+        if equal is None and all(own[k] <= ours_errors[k] for k in own):
+            equal = (name, t)
+        print(f"  ROSS {cells['total_ex_film']:>3} x {cells['total_ez_film']:>2} x "
+              f"{cells['total_ey_film']:>2} per land ({name}): {t * 1e3:7.1f} ms median, "
+              f"{t / t_ours:6.1f} x stabkit; errors "
+              f"{json.dumps({k: round(v, 5) for k, v in errors(res, ref).items()})}; "
+              f"against ROSS's finest grid "
+              f"{json.dumps({k: round(v, 5) for k, v in own.items()})}")
+    name, t = equal
+    print(f"  ROSS at equal or better accuracy than stabkit's default grid (its own error at "
+          f"most {json.dumps({k: round(v, 5) for k, v in ours_errors.items()})}): "
+          f"the {name.replace('_', ' ')} or finer, {t * 1e3:.1f} ms: "
+          f"{t / t_ours:.1f} x stabkit (target >= 30 x)")
 
 
 def main() -> None:
@@ -93,18 +127,8 @@ def main() -> None:
         print("  ROSS: not run (give --ross PYTHON of a ROSS 3.x environment)")
         return
     ross = run_ross(args.ross)
-    case = ross["cases"]["two_axial_groove"]
     print(f"  ROSS {ross['versions'].get('ross', '?')} (its own frame: {ross['frame'][:40]}...)")
-    for name in ("default_grid", "fine_grid"):
-        grid = case[name]
-        r = grid["polished"]
-        res = summary(r["eps"], r["attitude_deg"], r["K"], r["C"])
-        t = grid["wall_time_s"]["median"]
-        cells = grid["grid_per_land"]
-        print(f"  ROSS {name:<12} ({cells['total_ex_film']} x {cells['total_ez_film']} x "
-              f"{cells['total_ey_film']} per land): {t * 1e3:8.1f} ms median, "
-              f"{t / t_ours:6.1f} x stabkit (target >= 30 x); errors "
-              f"{json.dumps({k: round(v, 5) for k, v in errors(res, ref).items()})}")
+    ross_at_equal_accuracy(ross["cases"]["two_axial_groove"], ref, errors(ours, ref), t_ours)
 
 
 if __name__ == "__main__":

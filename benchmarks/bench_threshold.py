@@ -8,8 +8,8 @@ for; rotor 3.335 g per bearing, bush 0.74 g. Three figures, medians of 3 runs:
 
 1. from scratch (new bearing, empty film cache): the threshold search of the bundled design
    (k_e = 0.04 N/um, c_e = 17 N s/m, stable up to the top of its range, so the search is
-   the starting grid only) and of the table 3 support k_e = 0.14 N/um without oil, which
-   whirls (grid, bracket and Brent's method). Target: at most 10 s.
+   the starting grid only; target: at most 0.3 s) and of the table 3 support k_e = 0.14
+   N/um without oil, which whirls (grid, bracket and Brent's method; target: at most 10 s).
 2. a second search with another support (k_e = 0.38 N/um, 5.3 cSt: c_e = 4.1 N s/m) on the
    film cache of the first. Target: under 1 s.
 """
@@ -57,7 +57,7 @@ def main() -> None:
     print("bundled spindle, wave bearing in air, frequency-dependent film (medians of 3)")
     print(f"  from scratch, design support (no onset up to 1.5 Mrpm, "
           f"{design.evaluations} evaluations): {statistics.median(scratch_design):6.2f} s"
-          f"  (target <= 10 s)")
+          f"  (target <= 0.3 s)")
     print(f"  from scratch, k_e 0.14 N/um no oil: onset {onset.speed / RPM:,.0f} rpm at "
           f"{onset.whirl_freq / 2 / np.pi:,.0f} Hz, {onset.evaluations} evaluations: "
           f"{statistics.median(scratch_whirl):6.2f} s  (target <= 10 s)")

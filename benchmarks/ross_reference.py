@@ -220,6 +220,9 @@ def main():
     ap.add_argument("--fine-ny", type=int, default=30,
                     help="cross-film elements; keep h_min/ny above ~1 um, "
                     "ROSS's absolute tolerances misbehave below")
+    ap.add_argument("--grids", default="",
+                    help="more grids per land between the default and the fine one, "
+                    "e.g. 40x20x20,60x30x30 (circumferential x axial x cross-film)")
     ap.add_argument("--stdin", action="store_true",
                     help="read a JSON object of overrides from stdin")
     p = vars(ap.parse_args())
@@ -245,10 +248,17 @@ def main():
         n_x = 2 * round(land_arc_deg(case, p) / p["fine_dtheta_deg"] / 2)
         fine = {"total_ex_film": n_x, "total_ez_film": p["fine_nz"],
                 "total_ey_film": p["fine_ny"], "total_ey_pad": 10}
-        result["cases"][case] = {"land_arc_deg": land_arc_deg(case, p)}
-        for name, grid in (("default_grid", None), ("fine_grid", fine)):
+        more = {}
+        for text in filter(None, p["grids"].split(",")):
+            nx, nz, ny = (int(v) for v in text.split("x"))
+            more[text] = {"total_ex_film": nx, "total_ez_film": nz, "total_ey_film": ny,
+                          "total_ey_pad": 10}
+        result["cases"][case] = {"land_arc_deg": land_arc_deg(case, p), "more_grids": {}}
+        for name, grid in (("default_grid", None), *more.items(), ("fine_grid", fine)):
             print(f"{case} {name} ...", file=sys.stderr, flush=True)
-            result["cases"][case][name] = run_grid(case, p, grid)
+            target = result["cases"][case] if grid is None or grid is fine else \
+                result["cases"][case]["more_grids"]
+            target[name] = run_grid(case, p, grid)
     json.dump(result, sys.stdout, indent=1)
     print()
 
