@@ -7,7 +7,7 @@ import numpy as np
 
 from .errors import InputError, matrix2
 
-__all__ = ["FILM_BANDS", "MAX_FILM_MEMORY", "MAX_SUPPORT_STIFFNESS", "check_film_grid",
+__all__ = ["FILM_STORAGE", "MAX_FILM_MEMORY", "MAX_SUPPORT_STIFFNESS", "check_film_grid",
            "film_memory", "support_stiffness_matrix"]
 
 #: Stiffest support accepted [N/m]: a 100 mm steel cube in compression, E A / L = 2e10 N/m,
@@ -37,21 +37,24 @@ def support_stiffness_matrix(value) -> np.ndarray:
 MAX_FILM_MEMORY = 2 * 2 ** 30
 
 
-#: Bands of doubles a film solve holds at its peak, oil and gas (:func:`film_memory`).
-FILM_BANDS = {"oil": 4, "gas": 16}
+#: What a film solve holds at its peak, oil and gas (:func:`film_memory`): bands of
+#: 2 n_z + 1 doubles and vectors of single doubles, per cell.
+FILM_STORAGE = {"oil": (1.5, 100.0), "gas": (16.0, 0.0)}
 
 
 def film_memory(grid, gas: bool = False) -> float:
     """Estimated peak memory of a film solve on ``grid`` [bytes].
 
-    The film's matrix has n_theta n_z unknowns and a band of 2 n_z + 1 (the zig-zag order
-    of the oil film; the gas film's columns in the order of rotation from a groove, or
-    folded where no groove cuts the ring); a solve holds a few
-    such bands of doubles (:data:`FILM_BANDS`): the peak of traced allocations of an oil
-    equilibrium with its coefficients measured 2.5 to 2.7 bands on grids of 5,000 to 45,000
-    cells (the factor of the pressurised cells, the right-hand sides), that of a gas film's
-    coefficients at one whirl frequency 12.4 to 12.9 bands on grids of 2,500 to 20,000 (its
-    Newton Jacobian and the complex perturbation, 16 bytes a value).
+    The film's matrix has n = n_theta n_z unknowns and a band of about 2 n_z + 1 (the
+    zig-zag order of the oil film; the gas film's columns in the order of rotation from a
+    groove, or folded where no groove cuts the ring); a solve holds some such bands and some
+    vectors of doubles per cell (:data:`FILM_STORAGE`), 8 n (bands (2 n_z + 1) + vectors)
+    bytes. The peak of traced allocations of an oil equilibrium with its coefficients
+    measured 8 n (1.2 (2 n_z + 1) + 55 to 86) bytes on grids of 4,500 to 45,000 cells (the
+    factor of the pressurised cells, the right-hand sides and the film's fields), that of a
+    gas film's coefficients at one whirl frequency 15.2 to 15.7 bands on grids of 2,500 to
+    20,000 (its Newton Jacobian and the complex perturbation, 16 bytes a value; at the 17
+    whirl ratios of a rational fit 12.4 to 13.6).
 
     Parameters
     ----------
@@ -61,7 +64,8 @@ def film_memory(grid, gas: bool = False) -> float:
         A gas film (else an oil film).
     """
     n_theta, n_z = (int(n) for n in grid)
-    return FILM_BANDS["gas" if gas else "oil"] * 8.0 * n_theta * n_z * (2 * n_z + 1)
+    bands, vectors = FILM_STORAGE["gas" if gas else "oil"]
+    return 8.0 * n_theta * n_z * (bands * (2 * n_z + 1) + vectors)
 
 
 def check_film_grid(name: str, grid, gas: bool = False) -> None:

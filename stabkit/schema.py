@@ -515,8 +515,8 @@ SCHEMA: tuple[Field, ...] = (
           only=GROOVED_TYPES + LOBED_TYPES),
     Field("bearing", "grid", "integer", "finite-volume cells [around the circumference, "
           "over half the length], at least 8 around, and a film solve of at most 2 GiB "
-          "(about 32 n_theta n_z (2 n_z + 1) bytes for oil, 128 for a gas, "
-          "stabkit.limits.film_memory); left "
+          "(about 8 n_theta n_z (1.5 (2 n_z + 1) + 100) bytes for oil, "
+          "128 n_theta n_z (2 n_z + 1) for a gas, stabkit.limits.film_memory); left "
           "out, the default grid of stabkit.bearing.JournalBearing", example=[72, 12],
           minimum=2, maximum=MAX_GRID_CELLS, shape=INTEGER_PAIR),
     Field("lubricant", "viscosity", "dynamic_viscosity", "dynamic viscosity mu at the film "
