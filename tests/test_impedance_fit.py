@@ -7,7 +7,7 @@ import pytest
 
 from stabkit.design import load_design
 from stabkit.examples import bundled_example
-from stabkit.film.impedance import RationalImpedance, fit_impedance
+from stabkit.film.impedance import RATE_RATIO, RationalImpedance, fit_impedance
 from stabkit.study import Study
 
 RATIOS = np.concatenate([[0.0], np.geomspace(0.05, 2.0, 16)])   # impedance_model's default
@@ -53,19 +53,22 @@ def spindle_films():
     system = Study(load_design(bundled_example("spindle"))).speed_system
     bearing = system.bearing.with_grid((96, 6))
     films = []
-    for n in (25000.0, 578125.0, 1069792.0):
+    for n in (20000.0, 578125.0, 1069792.0, 1500000.0):
         w = n * np.pi / 30
         films.append((w, bearing.impedance(w, RATIOS, eccentricity=system.eccentricity)))
     return films
 
 
 def test_the_spindle_film_meets_the_target_with_few_elements(spindle_films):
-    """At the design target of impedance_model (2e-3) three elements or fewer suffice at low,
-    design and high speed; the fit's error is what it says (recomputed from the model)."""
+    """At the design target of impedance_model (2e-3) three elements or fewer suffice from
+    the lowest speed of a threshold search (where the film is nearly a spring and a damper
+    and the rates crowd at the top of their range) to the top of the Campbell diagram; the
+    rates are RATE_RATIO apart; the fit's error is what it says (recomputed)."""
     for w, Z in spindle_films:
         nu = RATIOS * w
         fit = fit_impedance(nu, Z, tol=2e-3)
         assert fit.fit_error <= 2e-3 and fit.poles.size <= 3
-        assert np.all(fit.poles > 0) and np.all(np.diff(np.sort(fit.poles)) > 0)
+        assert np.all(fit.poles > 0)
+        assert np.all(fit.poles[1:] / fit.poles[:-1] >= RATE_RATIO * (1 - 1e-12))
         error = np.abs(fit(nu) - Z).max() / np.abs(Z).max()
         assert error == pytest.approx(fit.fit_error, rel=1e-9)

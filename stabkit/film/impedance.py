@@ -133,7 +133,7 @@ def _projection(nu, Y, log_rates):
     pinv_t = Q @ R_inv.T[:, 1:]                               # (M^+)^T e_{k+1}
     jac = -(free_dM[:, None, :] * coef[1:].T[None]
             + pinv_t[:, None, :] * (res.T @ dM)[None])
-    return res.ravel(), coef, jac.reshape(-1, k - 1)
+    return res.ravel(), coef, jac.reshape(res.size, k - 1)
 
 
 class _Optimum(NamedTuple):
@@ -154,17 +154,72 @@ class _Optimum(NamedTuple):
                                  np.exp(self.log_rates[order]), nu, error)
 
 
-def _optimise_rates(nu, Y, start, bounds, max_iterations: int = 200) -> _Optimum | None:
-    """Levenberg-Marquardt on the projected residual, bounds held by an active set.
+#: Smallest ratio of two rates of one model [-]: closer rates have residues that only cancel
+#: each other (an ill-conditioned model).
+RATE_RATIO = 1.05
+_GAP = float(np.log(RATE_RATIO))
 
-    The damping follows Nielsen's update. Stops when the gradient is below 1e-8 of the
-    squared residual, when a step lowers the squared residual by less than 1e-12 of itself,
-    or when it moves the log rates by less than 1e-10. Returns ``None`` when the start is
-    rank-deficient.
-    """
+
+def _feasible(u: np.ndarray, bounds) -> np.ndarray:
+    """The nearest non-decreasing sequence within ``bounds`` (Euclidean projection: pool
+    adjacent violators, then clip)."""
     lo, hi = bounds
-    x = start
-    found = _projection(nu, Y, x)
+    if u.size > 1 and (u[1:] < u[:-1]).any():
+        blocks: list[list[float]] = []             # [mean, count] of pooled values
+        for value in u:
+            blocks.append([float(value), 1.0])
+            while len(blocks) > 1 and blocks[-2][0] >= blocks[-1][0]:
+                (m1, c1), (m2, c2) = blocks.pop(-2), blocks.pop()
+                blocks.append([(m1 * c1 + m2 * c2) / (c1 + c2), c1 + c2])
+        u = np.concatenate([np.full(int(c), m) for m, c in blocks])
+    return np.minimum(np.maximum(u, lo), hi)
+
+
+def _face(u: np.ndarray, g: np.ndarray, bounds) -> np.ndarray | None:
+    """Free directions (n, k) of the active face at ``u`` under the gradient ``g``: the
+    rates a small projected-gradient step keeps tied move together, those it keeps on a
+    bound do not move; ``None`` when no constraint is active."""
+    lo, hi = bounds
+    v = _feasible(u - 1e-6 * g / max(np.abs(g).max(), 1e-300), bounds)
+    if v[0] > lo and v[-1] < hi and (v[1:] != v[:-1]).all():
+        return None
+    columns = []
+    start = 0
+    for k in range(1, u.size + 1):
+        if k == u.size or v[k] != v[k - 1]:
+            if lo < v[start] < hi:
+                column = np.zeros(u.size)
+                column[start:k] = 1.0
+                columns.append(column)
+            start = k
+    return np.array(columns).T.reshape(u.size, -1)
+
+
+def _evaluate(nu, Y, log_rates) -> _Optimum | None:
+    """The least-squares residues and residual at given rates (``None`` if rank-deficient)."""
+    found = _projection(nu, Y, log_rates)
+    if found is None:
+        return None
+    r, coef, _ = found
+    return _Optimum(log_rates, float(r @ r), coef, r.reshape(-1, 4))
+
+
+def _optimise_rates(nu, Y, start, bounds, max_iterations: int = 200) -> _Optimum | None:
+    """Levenberg-Marquardt on the projected residual over rates at least
+    :data:`RATE_RATIO` apart and within ``bounds`` [log rad/s].
+
+    The sorted log rates are x_k = u_k + k log(RATE_RATIO) with u non-decreasing within
+    the bounds (shifted for the last rates): a step is taken on the active face (rates
+    held together or on a bound as the gradient pushes them) and projected back
+    (:func:`_feasible`). The damping follows Nielsen's update. Stops when the projected
+    gradient is below 1e-8 of the squared residual, when a step lowers the squared
+    residual by less than 1e-12 of itself, or when it moves the log rates by less than
+    1e-10. Returns ``None`` when the start is rank-deficient.
+    """
+    shift = _GAP * np.arange(start.size)
+    box = (bounds[0], bounds[1] - shift[-1])
+    u = _feasible(np.sort(start) - shift, box)
+    found = _projection(nu, Y, u + shift)
     if found is None:
         return None
     r, coef, J = found
@@ -173,21 +228,21 @@ def _optimise_rates(nu, Y, start, bounds, max_iterations: int = 200) -> _Optimum
     for _ in range(max_iterations):
         g = J.T @ r
         H = J.T @ J
-        if x.min() <= lo or x.max() >= hi:          # rates on a bound pushing outwards
-            held = ((x <= lo) & (g > 0)) | ((x >= hi) & (g < 0))
-            g, H = np.where(held, 0.0, g), np.where(held[:, None] | held, 0.0, H)
-            H[held, held] = 1.0
-        if np.abs(g).max() <= 1e-8 * cost:
+        T = _face(u, g, box)
+        gf, Hf = (g, H) if T is None else (T.T @ g, T.T @ H @ T)
+        if gf.size == 0 or np.abs(gf).max() <= 1e-8 * cost:
             break
-        diagonal = np.diag(H.diagonal())
-        size = 1e-10 * (1.0 + np.abs(x).max())
+        diagonal = np.diag(Hf.diagonal())
+        size = 1e-10 * (1.0 + np.abs(u + shift).max())
         while True:
-            step = np.linalg.solve(H + damping * diagonal, -g)
+            step = np.linalg.solve(Hf + damping * diagonal, -gf)
+            if T is not None:
+                step = T @ step
             predicted = -(step @ g) - 0.5 * (step @ H @ step)
             if predicted <= 1e-12 * cost or np.abs(step).max() <= size:
-                return _Optimum(x, cost, coef, r.reshape(-1, 4))   # nothing left to gain
-            trial = np.minimum(np.maximum(x + step, lo), hi)
-            found = _projection(nu, Y, trial)
+                return _Optimum(u + shift, cost, coef, r.reshape(-1, 4))   # nothing to gain
+            trial = _feasible(u + step, box)
+            found = _projection(nu, Y, trial + shift)
             trial_cost = np.inf if found is None else found[0] @ found[0]
             if trial_cost < cost:
                 gain = (cost - trial_cost) / (2.0 * predicted)
@@ -197,30 +252,17 @@ def _optimise_rates(nu, Y, start, bounds, max_iterations: int = 200) -> _Optimum
             damping *= growth
             growth *= 2.0
             if damping > 1e12:
-                return _Optimum(x, cost, coef, r.reshape(-1, 4))
-        converged = cost - trial_cost <= 1e-12 * cost or np.abs(trial - x).max() <= size
-        x, (r, coef, J), cost = trial, found, trial_cost
+                return _Optimum(u + shift, cost, coef, r.reshape(-1, 4))
+        converged = cost - trial_cost <= 1e-12 * cost or np.abs(trial - u).max() <= size
+        u, (r, coef, J), cost = trial, found, trial_cost
         if converged:
             break
-    return _Optimum(x, cost, coef, r.reshape(-1, 4))
-
-
-def _residues(nu: np.ndarray, Z: np.ndarray, poles: np.ndarray) -> np.ndarray:
-    """Least-squares residues (n + 1, 2, 2) for given rates."""
-    M, _ = _columns(nu, np.log(poles))
-    return np.linalg.lstsq(M, _stacked(Z), rcond=None)[0].reshape(poles.size + 1, 2, 2)
+    return _Optimum(u + shift, cost, coef, r.reshape(-1, 4))
 
 
 def _stacked(Z: np.ndarray) -> np.ndarray:
     """Real parts of the four components over their imaginary parts, (2m, 4)."""
     return np.concatenate([Z.real.reshape(-1, 4), Z.imag.reshape(-1, 4)])
-
-
-def _model(nu, Z, poles, scale) -> RationalImpedance:
-    coef = _residues(nu, Z, poles)
-    trial = RationalImpedance(coef[0], coef[1:], poles, nu, 0.0)
-    err = float(np.abs(trial(nu) - Z).max() / scale)
-    return RationalImpedance(coef[0], coef[1:], poles, nu, err)
 
 
 def _starts(nu, previous: _Optimum, bounds) -> list[np.ndarray]:
@@ -234,13 +276,8 @@ def _starts(nu, previous: _Optimum, bounds) -> list[np.ndarray]:
     worst = np.log(nu[np.argmax(np.where(nu > 0, error, -1.0))])
     edges = np.concatenate([[lo], rates, [hi]])
     gap = np.argmax(np.diff(edges))
-    starts: list[np.ndarray] = []
-    for added in (worst, 0.5 * (edges[gap] + edges[gap + 1])):
-        start = np.sort(np.append(rates, added))
-        if (np.min(np.abs(rates - added)) > 1e-3
-                and not any(np.array_equal(start, other) for other in starts)):
-            starts.append(start)
-    return starts
+    return [np.sort(np.append(rates, added))
+            for added in (worst, 0.5 * (edges[gap] + edges[gap + 1]))]
 
 
 def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalImpedance:
@@ -249,13 +286,12 @@ def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalIm
     For each number of elements the rates are optimised by variable projection [3]_: the
     residues are the linear least-squares solution for given rates, and the log rates
     follow a Levenberg-Marquardt iteration with the exact Jacobian, held within a factor
-    e^2 of the fitted frequencies. The number of elements is a continuation: one element
-    starts log-spaced, and n elements start from the optimum of n - 1 with one rate added
-    where its error is largest or, if the rates of that optimum merge (within 5 %), with
-    one added in the widest gap between its rates (and the fitted range's ends). An
-    optimum whose rates merge is set aside, since its residues would only cancel (an
-    ill-conditioned model), but it still starts the next element count; the log-spaced
-    rates themselves stay a candidate. The best candidate is kept.
+    e^2 of the fitted frequencies and at least :data:`RATE_RATIO` apart (closer rates
+    would only build cancelling residues, an ill-conditioned model). The number of
+    elements is a continuation: one element starts log-spaced, and n elements start from
+    the optimum of n - 1 with one rate added where its error is largest or, if that gains
+    nothing, with one added in the widest gap between its rates (and the fitted range's
+    ends). The log-spaced rates stay a candidate; the best candidate is kept.
 
     Parameters
     ----------
@@ -286,23 +322,22 @@ def fit_impedance(nu, Z, tol: float = 0.01, max_elements: int = 8) -> RationalIm
     lo, hi = np.log(pos.min()), np.log(pos.max())
     Y = _stacked(Z) / scale
 
-    best = _model(nu, Z, np.zeros(0), scale)
+    best = _evaluate(nu, Y, np.zeros(0)).model(nu, scale)
     previous = None
     for n in range(1, max_elements + 1):
         if best.fit_error <= tol:
             break
         spaced = np.linspace(lo, hi, n + 2)[1:-1]
-        candidates = [_model(nu, Z, np.exp(spaced), scale)]       # log-spaced rates
-        optima = []
+        candidates = [_evaluate(nu, Y, spaced).model(nu, scale)]   # log-spaced rates
+        optimum = None
         for start in [spaced] if previous is None else _starts(nu, previous, (lo, hi)):
-            optimum = _optimise_rates(nu, Y, start, (lo - 2, hi + 2))
-            if optimum is None:
-                continue
-            optima.append(optimum)
-            rates = np.sort(optimum.log_rates)
-            if np.all(np.diff(rates) >= np.log(1.05)):               # merging rates only
-                candidates.append(optimum.model(nu, scale))        # cancel each other
-                break
-        previous = min(optima, key=lambda optimum: optimum.cost, default=None)
+            found = _optimise_rates(nu, Y, start, (lo - 2, hi + 2))
+            if found is not None and (optimum is None or found.cost < optimum.cost):
+                optimum = found
+            if optimum is not None and (previous is None or optimum.cost < previous.cost):
+                break                  # the next start only where this one gained nothing
+        if optimum is not None:
+            candidates.append(optimum.model(nu, scale))
+            previous = optimum
         best = min([best, *candidates], key=lambda model: model.fit_error)
     return best

@@ -763,8 +763,8 @@ def rational_model(save) -> tuple[list[str], dict]:
                        f"{gap:.2g}" if np.isfinite(gap) else "–"])
     out = ["## 5. The rational film model", "",
            "`JournalBearing.impedance_model(speed, eccentricity=(0, 0))` (defaults: "
-           "whirl ratios 0 and 16 log-spaced from 0.05 to 2, target fit error 2e-3; no "
-           "elements are added once two rates merge) fits "
+           "whirl ratios 0 and 16 log-spaced from 0.05 to 2, target fit error 2e-3; "
+           "rates at least 5 % apart) fits "
            "Z(s) = A0 + Σ A_k s / (s + p_k) to the computed impedance of reading 1 "
            "(default grid). Errors: largest entry error over the largest |Z| of the "
            "fitted data; \"between\" at the geometric midpoints of consecutive fitted "
