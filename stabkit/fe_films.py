@@ -39,7 +39,6 @@ from .errors import positive as _positive
 from .fe import FERotor, LinearBearing, node_index
 from .film.coefficients import FilmCoefficients
 from .film.incompressible import (
-    FilmSolution,
     ReynoldsProblem,
     contact_radius,
     equilibrium,
@@ -84,7 +83,8 @@ class FilmSupport:
     Notes
     -----
     :meth:`force` solves the film at (u/c, u') with the squeeze term, starting the active-set
-    iteration from the previous cavitated set, and keeps the film as :attr:`solution`;
+    iteration from the previous cavitated set, and keeps the film as :attr:`state`
+    (:meth:`~stabkit.film.incompressible.ReynoldsProblem.state`);
     :meth:`jacobian` gives K and C of that film (perturbation on its cavitated set, the
     derivative Newton needs).
     """
@@ -99,7 +99,7 @@ class FilmSupport:
                               else _positive("contact limit", contact_limit, "m"))
         self.solves = 0
         self._active: np.ndarray | None = None
-        self.solution: FilmSolution | None = None
+        self.state = None                 # the last film of force()
 
     def force(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Film force on the journal [N] at displacement u [m] and velocity v [m/s].
@@ -109,12 +109,12 @@ class FilmSupport:
         InputError
             When the journal touches the bore.
         """
-        sol = self.problem.solve(u[0] / self.clearance, u[1] / self.clearance, v[0], v[1],
-                                 active=self._active)
+        state = self.problem.state(u[0] / self.clearance, u[1] / self.clearance, v[0], v[1],
+                                   active=self._active)
         self.solves += 1
-        self._active = sol.cavitated.ravel()
-        self.solution = sol
-        return sol.force
+        self._active = state.cav
+        self.state = state
+        return state.force
 
     def start_from(self, cavitated: np.ndarray) -> None:
         """Start the next solve's active-set iteration from the cavitated cells
@@ -125,7 +125,7 @@ class FilmSupport:
     def jacobian(self) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) [N/m, N s/m] at the last state of :meth:`force` (derivatives of that
         force, whose feed line, for a bore fed at its largest film, follows the journal)."""
-        return self.solution.state.perturbation(boundary=False, feed_follows=True)
+        return self.state.perturbation(boundary=False, feed_follows=True)
 
     def check(self, u: np.ndarray, t: float) -> None:
         """Raise :class:`JournalContact` if the film at u [m] (time t [s]) is thinner
@@ -549,8 +549,8 @@ def _static_equilibrium(model: RotorOnFilms) -> StaticEquilibrium:
             continue
         ecc[j] = pos[j] / b.geometry.clearance
         # the support's last film is the one at the final position
-        cavitated[j] = s.solution.cavitated
-        Kj, Cj = s.solution.state.perturbation(boundary=False)
+        cavitated[j] = s.state.cavitated
+        Kj, Cj = s.state.perturbation(boundary=False)
         films[j] = FilmCoefficients(Kj, Cj, speed=model.speed)
     bush = {j: q[model.bush_dofs(j)].copy() for j in model.bushes}
     return StaticEquilibrium(q[:n].reshape(-1, 4), pos, ecc, force, films, it - 1, res,
@@ -611,9 +611,9 @@ def _journal_equilibrium(model: RotorOnFilms, support, reaction: np.ndarray
     def evaluate(pos, previous):
         support.force(pos * c, np.zeros(2))
         last["K"] = support.jacobian()[0]
-        return support.solution, last["K"]
+        return support.state, last["K"]
 
-    e, sol, _, _ = newton_journal(evaluate, -reaction, start, b.geometry, 1e-10, 60)
-    if support.solution is not sol:       # the last trial was not the one returned
-        evaluate(e, sol)
-    return e * c, support.solution.force, last["K"]
+    e, state, _, _ = newton_journal(evaluate, -reaction, start, b.geometry, 1e-10, 60)
+    if support.state is not state:        # the last trial was not the one returned
+        evaluate(e, state)
+    return e * c, support.state.force, last["K"]

@@ -437,12 +437,15 @@ class ReynoldsProblem:
         ConvergenceError
             If the active-set iteration does not settle within ``max_iterations``.
         """
-        return self._state(e_x, e_y, v_x, v_y, active, feed_position).solution()
+        return self.state(e_x, e_y, v_x, v_y, active, feed_position).solution()
 
-    def _state(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
-               active: np.ndarray | None = None,
-               feed_position: tuple[float, float] | None = None) -> "_State":
-        """The solved film of :meth:`solve` before its post-processing."""
+    def state(self, e_x: float, e_y: float, v_x: float = 0.0, v_y: float = 0.0,
+              active: np.ndarray | None = None,
+              feed_position: tuple[float, float] | None = None) -> "_State":
+        """The solved film of :meth:`solve` before its post-processing (torque, flows,
+        pressure field): its ``force`` [N], ``cavitated`` cells and ``perturbation``, for
+        loops that need no more (the time integration); the same as ``solve(...).state``.
+        """
         t0 = time.perf_counter()
         for name, v in (("e_x", e_x), ("e_y", e_y), ("v_x", v_x), ("v_y", v_y)):
             if not np.isfinite(v):
@@ -652,6 +655,11 @@ class _State:
     @property
     def radius(self) -> float:
         return self.problem.radius
+
+    @property
+    def cavitated(self) -> np.ndarray:
+        """Cavitated cells (n_theta, n_z) of bool."""
+        return self.cav.reshape(self.op.mesh.n_theta, self.op.mesh.n_z)
 
     @functools.cached_property
     def force(self) -> np.ndarray:
@@ -1060,7 +1068,7 @@ def _equilibrium_position(problem: ReynoldsProblem, W: np.ndarray, start, tol: f
             active = latest["tangent"].cavitated(pos)
         else:
             active = previous.cav
-        state = problem._state(*pos, active=active)
+        state = problem.state(*pos, active=active)
 
         def stiffness():
             res = load_residual(state.force, W)
