@@ -21,7 +21,7 @@ PACKAGE = ROOT / "stabkit"
 #: (dotted names under ``stabkit``; ``name.*`` stands for a package and its modules).
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("shared helpers", ("lazy", "errors", "units", "progress", "files", "threads", "roots",
-                        "limits", "version", "textout")),
+                        "limits", "version", "textout", "parallel")),
     ("hardware", ("fluids", "film.geometry", "film.mesh", "film.coefficients", "film.impedance",
                   "rotor", "fe")),
     ("design", ("schema", "design")),
