@@ -38,6 +38,7 @@ import math
 import time
 import warnings
 from collections.abc import Iterable, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, fields, replace
 from functools import cached_property
 from typing import Any
@@ -59,9 +60,10 @@ from .optimize import SupportDesign, design_support_si
 from .progress import progress
 from .rules import DesignCheck, GoverningDamping, check_design, rule_box
 from .speed import SpeedDependentSystem
-from .stability import ModalAnalysis, modal_analysis
+from .stability import ModalAnalysis, ThresholdSpeed, modal_analysis, threshold_speed
 from .support_advice import MAP_RANGE, RULES_BOX, SupportAdvice, support_advice
 from .textout import strict_data
+from .threads import one_blas_thread
 from .threshold import ThresholdSummary, threshold_summary
 from .transient import TransientModel
 from .units import format_quantity
@@ -489,15 +491,42 @@ class Study:
             of each gas film).
         """
         d = self.design
-        field = ("operating.speed_range" if d.speed_range else "operating.speed_range "
-                 "(by default 0.05 to 3 times operating.speed)")
         speed_range = speed_range or d.speed_range
-        try:
+        with self._search_errors():
             if self.flexible:
                 return flexible_stability(self.flexible_system, d.speed, speed_range, points,
                                           campbell_points)
             return threshold_summary(self.speed_system, d.speed, speed_range, points,
                                      campbell_points)
+
+    def onset(self, speed_range: tuple[float, float] | None = None, *,
+              points: int = 8) -> ThresholdSpeed:
+        """The onset speed of instability alone: the search of :meth:`threshold` without
+        its Campbell diagram and design modes (what a tolerance study asks of every sample).
+
+        Parameters
+        ----------
+        speed_range : (float, float), optional
+            Speeds to search [rad/s]; as in :meth:`threshold`.
+        points : int
+            Starting grid of the search.
+        """
+        d = self.design
+        lo, hi = speed_range or d.speed_range or (0.05 * d.speed, 3.0 * d.speed)
+        with self._search_errors():
+            if self.flexible:
+                with one_blas_thread():
+                    return threshold_speed(self.flexible_system.at, (lo, hi), points=points)
+            return self.speed_system.threshold((lo, hi), points=points)
+
+    @contextmanager
+    def _search_errors(self):
+        """A search over speed's errors named by the design's fields."""
+        d = self.design
+        field = ("operating.speed_range" if d.speed_range else "operating.speed_range "
+                 "(by default 0.05 to 3 times operating.speed)")
+        try:
+            yield
         except SearchRangeError as err:
             raise InputError(f"{field}: {err}") from None
         except ConvergenceError as err:      # a film at a speed of the search

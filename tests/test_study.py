@@ -7,6 +7,7 @@ import pickle
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from stabkit.design import load_design, parse_design
@@ -222,3 +223,15 @@ def test_a_study_of_a_design_built_in_python():
         read.equilibrium.eccentricity_ratio, rel=1e-12)
     assert made.run(["check"]).check.zeta_design == pytest.approx(
         read.run(["check"]).check.zeta_design, rel=1e-12)
+
+
+@pytest.mark.parametrize("name", ["oil_two_axial_groove", "spindle", "viana2022"])
+def test_onset_is_the_threshold_search_without_its_campbell_diagram(name):
+    """Study.onset runs the search of Study.threshold alone: the same onset, evaluations
+    and verdict."""
+    study = Study(load_design(bundled_example(name)))
+    full = study.threshold(campbell_points=2).threshold
+    alone = Study(load_design(bundled_example(name))).onset()
+    assert alone.stable_range == full.stable_range
+    assert alone.evaluations == full.evaluations
+    assert (np.isnan(alone.speed) and np.isnan(full.speed)) or alone.speed == full.speed
