@@ -507,17 +507,28 @@ class Study:
         Parameters
         ----------
         speed_range : (float, float), optional
-            Speeds to search [rad/s]; as in :meth:`threshold`.
+            Speeds to search [rad/s]; default :attr:`speed_range`.
         points : int
             Starting grid of the search.
+
+        Raises
+        ------
+        SearchRangeError
+            When the design is already unstable at the lowest speed of the range.
         """
-        d = self.design
-        lo, hi = speed_range or d.speed_range or (0.05 * d.speed, 3.0 * d.speed)
+        lo, hi = speed_range or self.speed_range
         with self._search_errors():
             if self.flexible:
                 with one_blas_thread():
                     return threshold_speed(self.flexible_system.at, (lo, hi), points=points)
             return self.speed_system.threshold((lo, hi), points=points)
+
+    @property
+    def speed_range(self) -> tuple[float, float]:
+        """Speeds a threshold search covers [rad/s]: ``operating.speed_range``, or 0.05 to
+        3 times the design speed."""
+        d = self.design
+        return d.speed_range or (0.05 * d.speed, 3.0 * d.speed)
 
     @contextmanager
     def _search_errors(self):
@@ -528,7 +539,7 @@ class Study:
         try:
             yield
         except SearchRangeError as err:
-            raise InputError(f"{field}: {err}") from None
+            raise SearchRangeError(f"{field}: {err}") from None
         except ConvergenceError as err:      # a film at a speed of the search
             raise err.at(field if d.load is None else f"{field} or {d.load_field}") from None
 
