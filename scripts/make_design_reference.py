@@ -15,7 +15,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 from docs_output import write_page  # noqa: E402
 from stabkit.schema import (BEARING_TYPES, INTEGER_PAIR, LIST, PAIR,  # noqa: E402
                             PHYSICAL_RANGE, QUANTITY_KINDS, SCALAR, SCHEMA, SECTIONS,
-                            SEVERITIES, Field, Section)
+                            SEVERITIES, Field, Section, display_unit, tolerable)
 from stabkit.units import quote  # noqa: E402
 
 EXAMPLES = [(ROOT / "stabkit" / "examples" / name, title) for name, title in (
@@ -24,6 +24,18 @@ EXAMPLES = [(ROOT / "stabkit" / "examples" / name, title) for name, title in (
     ("spindle_film_given.toml", "Complete example: film coefficients given"),
     ("viana2022.toml", "Complete example: a flexible rotor with a nonlinear check"),
 )]
+
+#: The [tolerance] of the docs, for the bundled spindle (stabkit/examples/spindle.toml);
+#: tests/test_tolerance_spec.py reads the spindle with it.
+TOLERANCE_EXAMPLE = """\
+[tolerance]
+bearing.clearance = { tol = "+/-2 um" }          # uniform on 8 to 12 um
+bearing.amplitude = { tol = "+0.5/-1 um" }       # uniform on 4 to 5.5 um
+support.stiffness = { factor = [0.5, 3] }        # log-uniform on 0.02 to 0.12 N/um
+support.damping = { low = "12 N s/m", high = "20 N s/m" }   # uniform
+lubricant.temperature = { sigma = "5 degC" }     # normal about 20 degC, truncated at -30 and 250 degC
+rotor.mass = { sigma = "0.05 g" }                # normal about 6.67 g, truncated at 0
+"""
 
 
 def _code(text: str) -> str:
@@ -92,6 +104,8 @@ def _kind(field: Field) -> str:
         text = field.kind
     elif field.kind == "dimensionless":
         text = "number"
+    elif field.kind == "toleranced":
+        text = "value of the field"
     else:
         text = f"{field.kind.replace('_', ' ')} [{QUANTITY_KINDS[field.kind].si_unit} in SI]"
     if field.shape == PAIR:
@@ -143,6 +157,23 @@ def _types() -> list[str]:
         lines.append(f"| {_code(quote(kind))} | {description} | "
                      f"{', '.join(_code(k) for k in keys + ['grid'])} |")
     return lines
+
+
+def _tolerable() -> list[str]:
+    """The fields that [tolerance] can name, and its example."""
+    names = [f"{_code(f.name)} [{display_unit(f) or '-'}]" for f in SCHEMA if tolerable(f)]
+    return ["The fields that can be toleranced, each in the unit it is shown in (a field "
+            "that the design's type or form does not use, or whose section is absent, is "
+            "refused; `support.stiffness` and `support.damping` only as a single value): "
+            + ", ".join(names) + ".", "",
+            "A uniform (`tol`, `low` and `high`) or log-uniform (`factor`) band that leaves "
+            "the allowed range of its field is refused; a normal distribution (`sigma`) is "
+            "truncated at it. The samples are drawn by `stabkit.sampling.draw` (plain Monte "
+            "Carlo or scrambled Sobol points, reproducible bit for bit for a seed), and "
+            "`Design.varied` gives the design of one sample, read again through every check "
+            "of a design file; `Design.toml()` writes it as a design file that reads back to "
+            "the same design. For the bundled spindle:", "",
+            "```toml", TOLERANCE_EXAMPLE.rstrip(), "```"]
 
 
 def _heading(section: Section) -> str:
@@ -224,6 +255,8 @@ def reference() -> str:
         lines += _table(section.name) + [""]
         if section.name == "bearing":
             lines += _types() + [""]
+        if section.by_field:
+            lines += _tolerable() + [""]
     for example, title in EXAMPLES:
         lines += [f"## {title}", "",
                   f"`stabkit/examples/{example.name}`:", "", "```toml",

@@ -12,7 +12,7 @@ from .version import __version__
 #: its names is first used, so that ``import stabkit`` stays fast.
 _EXPORTS: dict[str, tuple[str, ...]] = {
     "bearing": ("CoefficientTable", "FrequencyTable", "JournalBearing"),
-    "design": ("BearingSpec", "Design", "load_design"),
+    "design": ("BearingSpec", "Design", "Tolerance", "load_design"),
     "errors": ("CapacityExceeded", "ConvergenceError", "InputError", "JournalContact",
                "SearchRangeError"),
     "film.coefficients": ("FilmCoefficients",),

@@ -21,10 +21,12 @@ single sentence naming the field as ``section.key``.
 
 from __future__ import annotations
 
+import copy
 import math
+import numbers
 import os
 import tomllib
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -37,11 +39,14 @@ from .film.coefficients import FilmCoefficients
 from .film.geometry import BearingGeometry
 from .fluids import Gas, Oil
 from .limits import check_film_grid
-from .schema import (GASES, GROOVED_TYPES, LIMIT_NAMES, LOBED_TYPES, RULE_NAMES,
-                     check_sections, field_values, fields_of, raw_value)
+from .schema import (GASES, GROOVED_TYPES, LIMIT_NAMES, LOBED_TYPES, RULE_NAMES, SCHEMA,
+                     check_sections, display_unit, field_values, fields_of, raw_value,
+                     tolerable, tolerance_values)
+from .tomlfile import dumps
 from .units import format_quantity, quote
 
-__all__ = ["BearingSpec", "Design", "NonlinearCheckSettings", "load_design", "parse_design"]
+__all__ = ["BearingSpec", "Design", "NonlinearCheckSettings", "Tolerance", "load_design",
+           "parse_design"]
 
 _LOBES = {"elliptical": 2, "three_lobe": 3, "four_lobe": 4, "offset_halves": 2}
 
@@ -147,6 +152,53 @@ class NonlinearCheckSettings:
 
 
 
+@dataclass(frozen=True)
+class Tolerance:
+    """The distribution of one field in ``[tolerance]``, in SI units.
+
+    Parameters
+    ----------
+    field : str
+        The toleranced field, "section.key" ("bearing.clearance").
+    distribution : str
+        "uniform" on [low, high], "log-uniform" on [low, high] (uniform in log x), or
+        "normal" with mean ``nominal`` and standard deviation ``sigma`` truncated to
+        [low, high] (of :data:`stabkit.schema.DISTRIBUTIONS`).
+    nominal : float
+        The field's value in the design [SI].
+    low, high : float
+        The band of a uniform or log-uniform distribution, the truncation bounds of a
+        normal one (-inf or inf on a side without a bound) [SI].
+    sigma : float or None
+        Standard deviation of a normal distribution [SI]; None for the others.
+    unit : str
+        The unit the field is shown in ("um"; "" for a plain number).
+
+    Examples
+    --------
+    >>> from stabkit.examples import bundled_example
+    >>> text = bundled_example("spindle").read_text()
+    >>> design = parse_design(text + '[tolerance]\\nbearing.clearance = { tol = "+/-2 um" }')
+    >>> t = design.tolerances[0]
+    >>> t.field, t.distribution, round(t.low * 1e6, 9), round(t.high * 1e6, 9), t.unit
+    ('bearing.clearance', 'uniform', 8.0, 12.0, 'um')
+    """
+
+    field: str
+    distribution: str
+    nominal: float
+    low: float
+    high: float
+    sigma: float | None = None
+    unit: str = ""
+
+    def to_dict(self) -> dict:
+        """Plain-Python form (SI units)."""
+        return {"field": self.field, "distribution": self.distribution,
+                "nominal": self.nominal, "low": self.low, "high": self.high,
+                "sigma": self.sigma, "unit": self.unit}
+
+
 @dataclass(frozen=True, eq=False)
 class Design:
     """A validated design, in SI units: what :func:`parse_design` reads, or what one builds
@@ -215,6 +267,12 @@ class Design:
         shaft and disks and the disk forces, along -y; None without ``[shaft]``.
     nonlinear : NonlinearCheckSettings or None
         The runs of ``[nonlinear_check]``; None when it is not asked for.
+    tolerances : tuple of Tolerance
+        The distributions of ``[tolerance]``, in the order written; empty without one.
+    file_table : dict or None
+        The design file's TOML table as read, from which :meth:`varied` and :meth:`toml`
+        work; None for a design built in Python. A design changed with
+        :func:`dataclasses.replace` keeps the table of its file.
 
     Examples
     --------
@@ -253,6 +311,8 @@ class Design:
     unbalance: tuple[Unbalance, ...] = ()
     static_force: np.ndarray | None = None
     nonlinear: NonlinearCheckSettings | None = None
+    tolerances: tuple[Tolerance, ...] = ()
+    file_table: dict | None = field(default=None, repr=False)
 
     @property
     def mass_per_bearing(self) -> float:
@@ -293,6 +353,84 @@ class Design:
             "shaft": None if self.fe_rotor is None else self._shaft_dict(),
             "nonlinear_check": None if self.nonlinear is None else self.nonlinear.to_dict(),
         }
+
+    def varied(self, values: Mapping[str, float]) -> Design:
+        """The design with some fields set to other values: one sample of a tolerance
+        study.
+
+        The design file's table with the values written in (as SI numbers) is read again
+        through every check of a design file, so that a sample the design cannot hold is
+        an :class:`~stabkit.errors.InputError` naming its field. The sample has no
+        ``[tolerance]``: its :attr:`tolerances` are empty.
+
+        Parameters
+        ----------
+        values : mapping of str to float
+            New values by field, "section.key" -> value [SI]; each a field that
+            ``[tolerance]`` could name (:func:`stabkit.schema.tolerable`), which the
+            design holds.
+
+        Returns
+        -------
+        Design
+            The varied design, with the same :attr:`source`.
+
+        Raises
+        ------
+        InputError
+            For a field that cannot be varied or that the design does not hold, a value
+            that is not a finite number, and a value the design cannot hold (out of the
+            field's range, or against another field: a clearance of 0.05 D or more).
+        ValueError
+            For a design built in Python, which has no design file to vary.
+
+        Examples
+        --------
+        >>> from stabkit.examples import bundled_example
+        >>> design = load_design(bundled_example("spindle"))
+        >>> design.varied({"bearing.clearance": 9.5e-6}).bearing.geometry.clearance
+        9.5e-06
+        """
+        table = self._table()
+        table.pop("tolerance", None)
+        for name, value in values.items():
+            field = next((f for f in SCHEMA if f.name == name and tolerable(f)), None)
+            if field is None:
+                raise InputError(f"{name}: not a field that can be varied; expected a single "
+                                 f"physical value as section.key, e.g. bearing.clearance.")
+            if field.section not in table:
+                raise InputError(f"{name}: the design has no [{field.section}] to vary.")
+            if not isinstance(value, numbers.Real) or isinstance(value, bool):
+                raise InputError(f"{name}: {quote(value)} is not a number; expected the "
+                                 f"value in SI units.")
+            table[field.section][field.key] = float(value)
+        return _design(table, self.source)
+
+    def toml(self) -> str:
+        """The design file of the design: TOML that :func:`parse_design` reads back to
+        the same design, with every field equal (its values as written, unit strings or
+        SI numbers).
+
+        Raises
+        ------
+        ValueError
+            For a design built in Python, which has no design file.
+
+        Examples
+        --------
+        >>> from stabkit.examples import bundled_example
+        >>> sample = load_design(bundled_example("spindle")).varied({"rotor.mass": 0.0068})
+        >>> parse_design(sample.toml()).rotor_mass
+        0.0068
+        """
+        return dumps(self._table())
+
+    def _table(self) -> dict:
+        """A copy of the design file's table."""
+        if self.file_table is None:
+            raise ValueError("the design was built in Python and has no design file; "
+                             "varied() and toml() need a design read by parse_design.")
+        return copy.deepcopy(self.file_table)
 
     def _shaft_dict(self) -> dict:
         """Plain-Python form (SI) of the flexible rotor, nodes numbered from 1 as in the
@@ -616,6 +754,11 @@ def parse_design(text: str, source: str = "<string>") -> Design:
     except RecursionError:
         raise InputError(f"{source}: invalid TOML: arrays or tables nested too deeply for "
                          f"a design file.") from None
+    return _design(data, source)
+
+
+def _design(data: dict, source: str) -> Design:
+    """The :class:`Design` of a design file's TOML table, checked."""
     check_sections(data)
     values, variants = field_values(data)
     speed = values["operating.speed"]
@@ -641,6 +784,9 @@ def parse_design(text: str, source: str = "<string>") -> Design:
                                           f"{format_quantity(load, 'N')}")
     bearing = _bearing_spec(values, variants, data) if "bearing" in data else None
     film = None if bearing is not None else _film(values, speed, whirl_ratio)
+    units = {f.name: display_unit(f) for f in SCHEMA if tolerable(f)}
+    tolerances = tuple(Tolerance(*entry, unit=units[entry[0]])
+                       for entry in tolerance_values(data, values))
     return Design(
         name=values["design.name"], description=values["design.description"],
         rotor_mass=mass, bearings=bearings, speed=speed,
@@ -653,6 +799,7 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         bearing=bearing, load=load, load_angle=angle, load_field=load_field,
         load_text=load_text, speed_range=values["operating.speed_range"],
         operating_range=values["operating.operating_range"], **flexible,
+        tolerances=tolerances, file_table=data,
     )
 
 

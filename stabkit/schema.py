@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
@@ -31,8 +32,9 @@ from .units import KINDS, Kind, format_quantity, parse_quantity, quote
 
 __all__ = ["Field", "Section", "SECTIONS", "SCHEMA", "RULE_NAMES", "LIMIT_NAMES",
            "SEVERITIES", "BEARING_TYPES", "GASES", "GROOVED_TYPES", "LOBED_TYPES",
-           "LUBRICANT_MEDIA", "QUANTITY_KINDS", "check_sections", "convert",
-           "field_values", "fields_of", "raw_value"]
+           "LUBRICANT_MEDIA", "QUANTITY_KINDS", "DISTRIBUTIONS", "check_sections", "convert",
+           "display_unit", "field_values", "fields_of", "raw_value", "tolerable",
+           "tolerance_values"]
 
 LIMIT_NAMES = ("bush_mass_ratio_max", "support_stiffness_ratio_max",
                "support_stiffness_ratio_advice", "support_damping_ratio_range",
@@ -97,6 +99,7 @@ def _join(words: list[str], last: str = "and") -> str:
 
 
 _TYPE_NOUNS = {"string": "text", "integer": "an integer",
+               "toleranced": "a value of the toleranced field's kind",
                "severity": _join([f'"{s}"' for s in SEVERITIES], "or")}
 
 
@@ -130,6 +133,13 @@ class Section:
     array : bool
         Whether the section is an array of tables, ``[[disk]]``, each entry with the
         section's keys; messages name an entry from 1, as ``disk[2].node``.
+    tolerable : bool
+        Whether the single physical values of the section (see :func:`tolerable`) can be
+        given a distribution in ``[tolerance]``.
+    by_field : bool
+        Whether the keys of the section are fields of the other sections, written as
+        dotted keys ``section.key``, each with a table of the section's own keys
+        (``[tolerance]``).
     """
 
     name: str
@@ -140,6 +150,8 @@ class Section:
     required_with: str | None = None
     only_with: tuple[str, str] | None = None
     array: bool = False
+    tolerable: bool = False
+    by_field: bool = False
 
     @property
     def heading(self) -> str:
@@ -156,8 +168,9 @@ class Field:
     section, key : str
         Where the field is: ``[section]`` and ``key = ...``.
     kind : str
-        A quantity kind of :data:`QUANTITY_KINDS`, or "string", "integer", "severity" or
-        "choice" (one of ``choices``).
+        A quantity kind of :data:`QUANTITY_KINDS`, or "string", "integer", "severity",
+        "choice" (one of ``choices``) or "toleranced" (a key of ``[tolerance]`` holding a
+        value of the kind of the field it tolerances).
     description : str
         One line, with the unit one would write.
     required : bool
@@ -289,7 +302,7 @@ SECTIONS: tuple[Section, ...] = (
     Section("design", True, "name and description of the design"),
     Section("rotor", False, "a rigid rotor as a point mass: its mass and the number of "
             "bearings that share it; give [rotor], or [shaft] for a flexible rotor",
-            alternative="shaft", offers="a point mass in [rotor]"),
+            alternative="shaft", offers="a point mass in [rotor]", tolerable=True),
     Section("shaft", False, "a flexible rotor (stabkit.fe.FERotor): a shaft of Timoshenko "
             "elements, either equal ones over a length (uniform form) or between given "
             "axial positions (nodes form), with its material and proportional damping "
@@ -302,7 +315,7 @@ SECTIONS: tuple[Section, ...] = (
             "the modes, the threshold and the [nonlinear_check] (oil only) use the full FE "
             "rotor, each bearing under its own reaction and, with [bush] and [support], in "
             "a floating bush on that support",
-            alternative="rotor", offers="a flexible rotor in [shaft]"),
+            alternative="rotor", offers="a flexible rotor in [shaft]", tolerable=True),
     Section("disk", False, "rigid disks on the nodes of the [shaft], one [[disk]] entry "
             "each (an array of tables): a uniform annular disk of a diameter, an axial length "
             "and a bore, with an unbalance and a static force on its node along -y (with "
@@ -310,11 +323,11 @@ SECTIONS: tuple[Section, ...] = (
             only_with=("shaft", "disks sit on the nodes of a flexible rotor"), array=True),
     Section("operating", True, "operating point: the speed at which the film coefficients "
             "hold, the whirl ratio at which they are evaluated and, for a [bearing], the "
-            "static load it carries"),
+            "static load it carries", tolerable=True),
     Section("film", False, "linearised film coefficients of one bearing, either in the "
             "isotropic (centred film) form or as full 2x2 tables K and C; give [film], or "
             "[bearing] and [lubricant] to compute them", alternative="bearing",
-            offers="the film coefficients in [film]"),
+            offers="the film coefficients in [film]", tolerable=True),
     Section("bearing", False, "a journal bearing whose film coefficients are computed by "
             "the Reynolds solver (stabkit.bearing.JournalBearing) at operating.speed: an oil "
             "film at its static equilibrium under operating.load (with [shaft], the mean "
@@ -322,7 +335,8 @@ SECTIONS: tuple[Section, ...] = (
             "operating.whirl_ratio x speed, with the journal centred or, when operating.load "
             "is given, at its static equilibrium under the load; the keys depend on the type "
             "(see the table below)", alternative="film",
-            offers="a bearing in [bearing] with its oil or gas in [lubricant]"),
+            offers="a bearing in [bearing] with its oil or gas in [lubricant]",
+            tolerable=True),
     Section("lubricant", False, "the lubricant of the [bearing]: an oil at its film "
             "temperature, in one of three forms (dynamic viscosity and density, ISO VG grade "
             "and temperature, or kinematic viscosity and density), or a gas, named (air or "
@@ -330,15 +344,15 @@ SECTIONS: tuple[Section, ...] = (
             "by a constant viscosity, with the ambient pressure; keys of an oil and of a gas "
             "may not be mixed", required_with="bearing",
             only_with=("bearing", "the lubricant is only used to solve the film of a "
-                       "[bearing]")),
+                       "[bearing]"), tolerable=True),
     Section("bush", False, "floating bush of a flexible support; omit [bush] and [support] "
             "together for a rigid support",
             only_with=("support", "give the support stiffness and damping in [support], or "
-                       "omit both for a rigid one")),
+                       "omit both for a rigid one"), tolerable=True),
     Section("support", False, "stiffness and damping between the bush and the housing "
             "(e.g. O-rings and a squeeze film); requires [bush]",
             only_with=("bush", "give the bush mass in [bush] for a flexible support, or omit "
-                       "both for a rigid one")),
+                       "both for a rigid one"), tolerable=True),
     Section("map", False, "settings of the iso-damping map over the dimensionless support "
             "stiffness K_e = k_e/k_ii and damping C_e = c_e/c_ii"),
     Section("nonlinear_check", False, "a nonlinear check of the flexible rotor: at each "
@@ -350,6 +364,19 @@ SECTIONS: tuple[Section, ...] = (
     Section("rules", False, "severity overrides of the design rules: \"fail\", \"advice\" "
             "or \"off\"; a rule left out keeps its own severity; and the limits of the "
             "rules, for a company's own design standard (the defaults are the seed paper's)"),
+    Section("tolerance", False, "the distributions of a tolerance study: each key names a "
+            "single physical value of the design as a dotted key section.key (a length, "
+            "mass, stiffness, damping, viscosity, temperature, speed, angle or plain number "
+            "of [rotor], [shaft], [operating], [film], [bearing], [lubricant], [bush] or "
+            "[support] that the design holds, given or by default), with one distribution: "
+            "tol (uniform on the nominal value plus or minus the tolerance), low and high "
+            "(uniform between them), factor (log-uniform on the nominal value times "
+            "[a, b]) or sigma (normal about the nominal value, truncated at the field's "
+            "allowed range); the band of a uniform or log-uniform distribution must lie in "
+            "the field's allowed range, or it is refused; reading the design only checks "
+            "the distributions, and each sample is a design rebuilt with its values and "
+            "checked like a design file (relations between fields, such as a clearance "
+            "below 0.05 D, are checked per sample)", by_field=True),
 )
 """The sections of a design file, in the order they are documented."""
 
@@ -596,6 +623,23 @@ SCHEMA: tuple[Field, ...] = (
     Field("rules", "damping_ratio_min", "dimensionless", "least-stable damping ratio the "
           "model must exceed [-] (0: stable; a standard may ask for a margin such as 0.05)",
           default=0.0, example=0.05, minimum=0.0, maximum=1.0, exclusive_maximum=True),
+    Field("tolerance", "tol", "toleranced", "tolerance about the nominal value, in a unit "
+          "of the field: \"+/-2 um\" (or \"±2 um\") for nominal - 2 um to nominal + 2 um, "
+          "\"+1/-3 um\" for nominal - 3 um to nominal + 1 um; uniform on that band",
+          required=True, example="+/-2 um", form="tol"),
+    Field("tolerance", "low", "toleranced", "lower end of a uniform distribution, a value "
+          "of the field in its allowed range", required=True, example="20 mPa s",
+          form="range"),
+    Field("tolerance", "high", "toleranced", "upper end of the uniform distribution, "
+          "above low", required=True, example="25 mPa s", form="range"),
+    Field("tolerance", "factor", "dimensionless", "[a, b] with 0 < a < b: log-uniform on "
+          "the nominal value times a to times b, for a positive nominal value (an O-ring's "
+          "dynamic stiffness, several times its static one: [0.5, 3]) [-]", required=True,
+          example=[0.5, 3], shape=PAIR, form="factor", **_POSITIVE),
+    Field("tolerance", "sigma", "toleranced", "standard deviation of a normal distribution "
+          "about the nominal value, in a unit of the field, > 0; the distribution is "
+          "truncated at the field's allowed range (not on a side without a bound)",
+          required=True, example="0.7 um", form="sigma"),
 )
 """Every key of a design file, section by section."""
 
@@ -968,6 +1012,8 @@ def field_values(data: dict) -> tuple[dict[str, Any], dict[str, str | None]]:
     variants: dict[str, str | None] = {}
     for section in SECTIONS:
         table = data.get(section.name)
+        if section.by_field:
+            continue
         if section.array:
             values[section.name] = [_table_values(section, entry, data,
                                                   f"{section.name}[{i}]")[0]
@@ -1048,3 +1094,210 @@ def raw_value(data: dict, name: str) -> Any:
     section, key = name.split(".")
     return data[section][key]
 
+
+
+DISTRIBUTIONS = ("uniform", "log-uniform", "normal")
+"""The distributions of ``[tolerance]``: uniform (``tol``, ``low`` and ``high``),
+log-uniform (``factor``) and normal truncated at the field's allowed range (``sigma``)."""
+
+_NUM = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_SYMMETRIC = re.compile(rf"^\s*(?:\+/-|\+-|±)\s*({_NUM})\s*(.*?)\s*$")
+_ASYMMETRIC = re.compile(rf"^\s*\+\s*({_NUM})\s*/\s*-\s*({_NUM})\s*(.*?)\s*$")
+_UNIT_OF_EXAMPLE = re.compile(rf"^\s*[+-]?{_NUM}\s*(.*?)\s*$")
+
+
+def tolerable(field: Field) -> bool:
+    """Whether a field can be given a distribution in ``[tolerance]``: a single physical
+    value (a quantity of :data:`QUANTITY_KINDS`, a scalar, or the scalar form of a 2x2
+    table) of a section whose :attr:`Section.tolerable` is set."""
+    return (_section(field.section).tolerable and field.kind in QUANTITY_KINDS
+            and field.shape in (SCALAR, SCALAR_OR_MATRIX))
+
+
+def display_unit(field: Field) -> str:
+    """The unit in which a field is documented and shown ("um" for bearing.clearance):
+    :attr:`Field.unit`, else that of its example, else its SI unit; "" for a number."""
+    if field.unit:
+        return field.unit
+    if isinstance(field.example, str):
+        match = _UNIT_OF_EXAMPLE.match(field.example)
+        if match:
+            return match.group(1)
+    return QUANTITY_KINDS[field.kind].si_unit
+
+
+def _tolerable_sections() -> str:
+    return _join([s.heading for s in SECTIONS if s.tolerable], "or")
+
+
+def _tolerance_field(section: str, key: str, data: dict) -> Field:
+    """The field that ``tolerance.section.key`` names, checked to be tolerable."""
+    name = f"tolerance.{section}"
+    names = [s.name for s in SECTIONS if s.tolerable]
+    fields = [f for f in SCHEMA if tolerable(f)]
+    if section not in [s.name for s in SECTIONS] or _section(section).by_field:
+        same_key = [f.name for f in fields if f.key == section]
+        hint = (f" (did you mean {same_key[0]}?)" if same_key
+                else _did_you_mean(section, names, "[{}]"))
+        raise InputError(f"{name}: unknown section{hint}; name a field as section.key, "
+                         f"e.g. bearing.clearance = {{ tol = \"+/-2 um\" }}.")
+    keys = [f.key for f in fields_of(section)]
+    if key not in keys:
+        raise InputError(f"{name}.{key}: unknown key of [{section}]"
+                         f"{_did_you_mean(key, keys)}; the keys of [{section}] are "
+                         f"{', '.join(keys)}.")
+    field = next(f for f in fields_of(section) if f.key == key)
+    if not tolerable(field):
+        if not _section(section).tolerable:
+            what = f"a key of {_section(section).heading}"
+        elif field.kind not in QUANTITY_KINDS:
+            what = {"choice": "a choice of text", "string": "text"}.get(field.kind,
+                                                                        _TYPE_NOUNS[field.kind])
+        else:
+            what = _article(field.shape)
+        raise InputError(f"{name}.{key}: {field.name} is {what}; only numbers can be "
+                         f"toleranced, single physical values of "
+                         f"{_tolerable_sections()}.")
+    if isinstance(data.get(section, {}).get(key), list):
+        raise InputError(f"{name}.{key}: {field.name} is given as a 2x2 table; only a "
+                         f"single value can be toleranced, give {field.name} as one value "
+                         f"(s for s times the identity).")
+    return field
+
+
+def _difference(number: str, unit: str, field: Field, name: str) -> float:
+    """The SI size of an interval written as a number and a unit of the field's kind (a
+    temperature interval in degC is one in K)."""
+    text = f"{number} {unit}".strip()
+    zero = f"0 {unit}".strip()
+    return _parse(text, field.kind, name) - _parse(zero, field.kind, name)
+
+
+def _band(field: Field, raw: Any, nominal: float, name: str) -> tuple[float, float, str]:
+    """(low, high) of a ``tol`` entry [SI] and the unit it was written in."""
+    example = f'expected "+/-2 {display_unit(field)}" or "+1/-3 {display_unit(field)}"'
+    text = raw if isinstance(raw, str) else ""
+    symmetric, asymmetric = _SYMMETRIC.match(text), _ASYMMETRIC.match(text)
+    if symmetric:
+        unit = symmetric.group(2)
+        plus = minus = _difference(symmetric.group(1), unit, field, name)
+    elif asymmetric:
+        unit = asymmetric.group(3)
+        plus = _difference(asymmetric.group(1), unit, field, name)
+        minus = _difference(asymmetric.group(2), unit, field, name)
+    else:
+        raise InputError(f"{name}: {quote(raw)} is not a tolerance; {example} (a band "
+                         f"about the nominal value).")
+    if not plus + minus > 0:
+        raise InputError(f"{name}: {quote(raw)} is an empty band; {example}, with a "
+                         f"tolerance > 0.")
+    return nominal - minus, nominal + plus, unit
+
+
+def _check_band(field: Field, raw: Any, low: float, high: float, unit: str,
+                name: str) -> None:
+    """Refuse a uniform or log-uniform band that leaves the field's allowed range."""
+    if not (field.contains(low) and field.contains(high)):
+        raise InputError(f"{name}: {quote(raw)} spans {format_quantity(low, unit)} to "
+                         f"{format_quantity(high, unit)}, outside the range of "
+                         f"{field.name}; expected a band {field.range_text()}.")
+
+
+def _distribution(field: Field, entry: Any, nominal: float, name: str
+                  ) -> tuple[str, float, float, float | None]:
+    """(distribution, low, high, sigma) [SI] of one ``[tolerance]`` entry."""
+    own = fields_of("tolerance")
+    keys = [f.key for f in own]
+    forms = " or ".join(_join(keys) if len(keys) > 1 else keys[0] for keys in
+                        [[f.key for f in own if f.form == form]
+                         for form in dict.fromkeys(f.form for f in own)])
+    example = f'e.g. {field.key} = {{ tol = "+/-2 {display_unit(field)}" }}'
+    if not isinstance(entry, dict):
+        raise InputError(f"{name}: {quote(entry)} is not a distribution; expected a table "
+                         f"with {forms}, {example}.")
+    for key in entry:
+        if key not in keys:
+            raise InputError(f"{name}.{key}: unknown key{_did_you_mean(key, keys)}; a "
+                             f"distribution has {forms}.")
+    used = list(dict.fromkeys(f.form for f in own if f.key in entry))
+    if len(used) != 1:
+        found = f"; found {_join([k for k in entry])}" if entry else ""
+        raise InputError(f"{name}: give one distribution, {forms}{found}.")
+    form = used[0]
+    missing = [f.key for f in own if f.form == form and f.key not in entry]
+    if missing:
+        raise InputError(f"{name}.{missing[0]}: required key is missing with "
+                         f"{_join([k for k in entry])}; expected {field.noun}, e.g. "
+                         f"{{ low = ..., high = ... }}.")
+    if form == "tol":
+        low, high, unit = _band(field, entry["tol"], nominal, f"{name}.tol")
+        _check_band(field, entry["tol"], low, high, unit, f"{name}.tol")
+        return "uniform", low, high, None
+    if form == "range":
+        low, high = (_quantity(field, entry[k], f"{name}.{k}") for k in ("low", "high"))
+        if not low < high:
+            raise InputError(f"{name}.high: {quote(entry['high'])} is not above low = "
+                             f"{quote(entry['low'])}; expected low < high.")
+        return "uniform", low, high, None
+    if form == "factor":
+        factor = next(f for f in own if f.key == "factor")
+        a, b = convert(replace(factor, section=name), entry["factor"])
+        if not nominal > 0:
+            raise InputError(f"{name}.factor: {field.name} = "
+                             f"{format_quantity(nominal, display_unit(field))} is not "
+                             f"positive; a factor multiplies a positive nominal value, give "
+                             f"tol, sigma or low and high instead.")
+        _check_band(field, entry["factor"], a * nominal, b * nominal, display_unit(field),
+                    f"{name}.factor")
+        return "log-uniform", a * nominal, b * nominal, None
+    raw = entry["sigma"]
+    match = _UNIT_OF_EXAMPLE.match(raw) if isinstance(raw, str) else None
+    if match is None:
+        raise InputError(f"{name}.sigma: {quote(raw)} is not a quantity; expected a "
+                         f'standard deviation, e.g. "0.1 {display_unit(field)}".')
+    sigma = _parse(raw, field.kind, f"{name}.sigma") - _parse(
+        f"0 {match.group(1)}".strip(), field.kind, f"{name}.sigma")
+    if not sigma > 0:
+        raise InputError(f"{name}.sigma: {quote(raw)} is not positive; expected a standard "
+                         f"deviation > 0.")
+    low = -math.inf if field.minimum is None else field.minimum
+    high = math.inf if field.maximum is None else field.maximum
+    return "normal", low, high, sigma
+
+
+def tolerance_values(data: dict, values: dict[str, Any]
+                     ) -> list[tuple[str, str, float, float, float, float | None]]:
+    """The distributions of ``[tolerance]``, in the order written.
+
+    Parameters
+    ----------
+    data : dict
+        The design file's TOML table.
+    values : dict
+        The converted fields of :func:`field_values` (the nominal values).
+
+    Returns
+    -------
+    list of (str, str, float, float, float, float or None)
+        (field "section.key", distribution of :data:`DISTRIBUTIONS`, nominal, low, high,
+        sigma) in SI units: the band of a uniform or log-uniform distribution, or the
+        truncation bounds (infinite without a bound) and standard deviation of a normal.
+    """
+    entries = []
+    for section, table in data.get("tolerance", {}).items():
+        if not isinstance(table, dict):
+            raise InputError(f"tolerance.{section}: {quote(table)} is not a field; name a "
+                             f"field as section.key, e.g. bearing.clearance = "
+                             f'{{ tol = "+/-2 um" }}.')
+        for key, entry in table.items():
+            field = _tolerance_field(section, key, data)
+            value = values[field.name]
+            if value is None:
+                raise InputError(f"tolerance.{field.name}: the design has no {field.name} "
+                                 f"(its [{section}] is absent or does not use the key); "
+                                 f"give it, or leave the tolerance out.")
+            nominal = float(np.asarray(value).flat[0])
+            dist, low, high, sigma = _distribution(field, entry, nominal,
+                                                   f"tolerance.{field.name}")
+            entries.append((field.name, dist, nominal, low, high, sigma))
+    return entries

@@ -21,10 +21,10 @@ PACKAGE = ROOT / "stabkit"
 #: (dotted names under ``stabkit``; ``name.*`` stands for a package and its modules).
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("shared helpers", ("lazy", "errors", "units", "progress", "files", "threads", "roots",
-                        "limits", "version", "textout")),
+                        "limits", "version", "textout", "tomlfile")),
     ("hardware", ("fluids", "film.geometry", "film.mesh", "film.coefficients", "film.impedance",
                   "rotor", "fe")),
-    ("design", ("schema", "design")),
+    ("design", ("schema", "design", "sampling")),
     ("film", ("film", "film.*", "bearing", "support")),
     ("models", ("models", "models.*")),
     ("analysis", ("stability", "maps", "campbell", "speed", "threshold", "rules",

@@ -418,9 +418,11 @@ def test_schema_covers_sections_and_rules():
     assert all(f.description and "\n" not in f.description for f in SCHEMA)
 
 
-@pytest.mark.parametrize("field", [f for f in SCHEMA if f.example is not None],
-                         ids=lambda f: f.name)
+@pytest.mark.parametrize("field", [f for f in SCHEMA if f.example is not None
+                                   and f.kind != "toleranced"], ids=lambda f: f.name)
 def test_schema_examples_and_defaults_are_valid(field):
+    """(The examples of [tolerance], values of the field they tolerance, are checked in
+    tests/test_tolerance_spec.py.)"""
     for value in (field.example, field.default, *(v for _, v in field.defaults_for)):
         if value is not None:
             convert(field, value)
@@ -963,7 +965,7 @@ def test_reading_a_design_imports_no_solver():
     import ast
 
     allowed = {"errors", "units", "fluids", "limits", "schema", "film.geometry", "film.mesh",
-               "film.coefficients", "fe"}
+               "film.coefficients", "fe", "tomlfile"}
     for name in ("design", "schema"):
         tree = ast.parse((ROOT / "stabkit" / f"{name}.py").read_text(encoding="utf-8"))
         used = {node.module for node in ast.walk(tree)
