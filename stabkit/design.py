@@ -391,20 +391,7 @@ class Design:
         >>> design.varied({"bearing.clearance": 9.5e-6}).bearing.geometry.clearance
         9.5e-06
         """
-        table = self._table()
-        table.pop("tolerance", None)
-        for name, value in values.items():
-            field = next((f for f in SCHEMA if f.name == name and tolerable(f)), None)
-            if field is None:
-                raise InputError(f"{name}: not a field that can be varied; expected a single "
-                                 f"physical value as section.key, e.g. bearing.clearance.")
-            if field.section not in table:
-                raise InputError(f"{name}: the design has no [{field.section}] to vary.")
-            if not isinstance(value, numbers.Real) or isinstance(value, bool):
-                raise InputError(f"{name}: {quote(value)} is not a number; expected the "
-                                 f"value in SI units.")
-            table[field.section][field.key] = float(value)
-        return _design(table, self.source)
+        return _varied(self._table(), values, self.source)
 
     def toml(self) -> str:
         """The design file of the design: TOML that :func:`parse_design` reads back to
@@ -787,6 +774,8 @@ def _design(data: dict, source: str) -> Design:
     units = {f.name: display_unit(f) for f in SCHEMA if tolerable(f)}
     tolerances = tuple(Tolerance(*entry, unit=units[entry[0]])
                        for entry in tolerance_values(data, values))
+    for tolerance in tolerances:
+        _check_band_ends(tolerance, data, source)
     return Design(
         name=values["design.name"], description=values["design.description"],
         rotor_mass=mass, bearings=bearings, speed=speed,
@@ -801,6 +790,45 @@ def _design(data: dict, source: str) -> Design:
         operating_range=values["operating.operating_range"], **flexible,
         tolerances=tolerances, file_table=data,
     )
+
+
+def _varied(table: dict, values: Mapping[str, float], source: str) -> Design:
+    """The design of a design file's table (a copy, changed here) with the fields of
+    ``values`` set [SI] and no ``[tolerance]``, checked like a design file."""
+    table.pop("tolerance", None)
+    for name, value in values.items():
+        field = next((f for f in SCHEMA if f.name == name and tolerable(f)), None)
+        if field is None:
+            raise InputError(f"{name}: not a field that can be varied; expected a single "
+                             f"physical value as section.key, e.g. bearing.clearance.")
+        if field.section not in table:
+            raise InputError(f"{name}: the design has no [{field.section}] to vary.")
+        if not isinstance(value, numbers.Real) or isinstance(value, bool):
+            raise InputError(f"{name}: {quote(value)} is not a number; expected the "
+                             f"value in SI units.")
+        table[field.section][field.key] = float(value)
+    return _design(table, source)
+
+
+def _check_band_ends(tolerance: Tolerance, data: dict, source: str) -> None:
+    """Refuse a distribution at whose ends, the other fields nominal, the design is
+    invalid (a clearance band reaching 0.05 D, an ISO VG oil away from 40 degC without its
+    viscosity at 100 degC): the ends of a uniform or log-uniform band, or one standard
+    deviation either side of the nominal value of a normal distribution (within its
+    truncation)."""
+    t = tolerance
+    if t.distribution == "normal":
+        ends, where = (max(t.low, t.nominal - t.sigma), min(t.high, t.nominal + t.sigma)), \
+            "one standard deviation from the nominal value"
+    else:
+        ends, where = (t.low, t.high), "an end of the band"
+    for end in ends:
+        try:
+            _varied(copy.deepcopy(data), {t.field: end}, source)
+        except InputError as err:
+            raise InputError(f"tolerance.{t.field}: the design is invalid at "
+                             f"{format_quantity(end, t.unit)}, {where} "
+                             f"({str(err).rstrip('.')}).") from None
 
 
 def load_design(path: str | os.PathLike) -> Design:

@@ -373,10 +373,13 @@ SECTIONS: tuple[Section, ...] = (
             "(uniform between them), factor (log-uniform on the nominal value times "
             "[a, b]) or sigma (normal about the nominal value, truncated at the field's "
             "allowed range); the band of a uniform or log-uniform distribution must lie in "
-            "the field's allowed range, or it is refused; reading the design only checks "
-            "the distributions, and each sample is a design rebuilt with its values and "
-            "checked like a design file (relations between fields, such as a clearance "
-            "below 0.05 D, are checked per sample)", by_field=True),
+            "the field's allowed range, or it is refused; relations between fields (a "
+            "clearance below 0.05 D, a wave amplitude below the clearance, an ISO VG oil "
+            "away from 40 degC only with its viscosity_100C) are checked with each "
+            "toleranced field at the ends of its band, or one standard deviation either "
+            "side of a normal distribution's nominal value, and the other fields nominal; "
+            "each sample is the design rebuilt with its values and checked like a design "
+            "file again", by_field=True),
 )
 """The sections of a design file, in the order they are documented."""
 
@@ -1103,7 +1106,7 @@ log-uniform (``factor``) and normal truncated at the field's allowed range (``si
 _NUM = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
 _SYMMETRIC = re.compile(rf"^\s*(?:\+/-|\+-|±)\s*({_NUM})\s*(.*?)\s*$")
 _ASYMMETRIC = re.compile(rf"^\s*\+\s*({_NUM})\s*/\s*-\s*({_NUM})\s*(.*?)\s*$")
-_UNIT_OF_EXAMPLE = re.compile(rf"^\s*[+-]?{_NUM}\s*(.*?)\s*$")
+_NUMBER_UNIT = re.compile(rf"^\s*([+-]?{_NUM})\s*(.*?)\s*$")
 
 
 def tolerable(field: Field) -> bool:
@@ -1120,9 +1123,9 @@ def display_unit(field: Field) -> str:
     if field.unit:
         return field.unit
     if isinstance(field.example, str):
-        match = _UNIT_OF_EXAMPLE.match(field.example)
+        match = _NUMBER_UNIT.match(field.example)
         if match:
-            return match.group(1)
+            return match.group(2)
     return QUANTITY_KINDS[field.kind].si_unit
 
 
@@ -1151,8 +1154,8 @@ def _tolerance_field(section: str, key: str, data: dict) -> Field:
         if not _section(section).tolerable:
             what = f"a key of {_section(section).heading}"
         elif field.kind not in QUANTITY_KINDS:
-            what = {"choice": "a choice of text", "string": "text"}.get(field.kind,
-                                                                        _TYPE_NOUNS[field.kind])
+            what = {"choice": "a choice of text", "string": "text", "integer": "an integer",
+                    "severity": "a severity"}[field.kind]
         else:
             what = _article(field.shape)
         raise InputError(f"{name}.{key}: {field.name} is {what}; only numbers can be "
@@ -1196,11 +1199,14 @@ def _band(field: Field, raw: Any, nominal: float, name: str) -> tuple[float, flo
 
 def _check_band(field: Field, raw: Any, low: float, high: float, unit: str,
                 name: str) -> None:
-    """Refuse a uniform or log-uniform band that leaves the field's allowed range."""
+    """Refuse a uniform or log-uniform band that leaves the field's allowed range or the
+    magnitudes of :data:`PHYSICAL_RANGE`."""
     if not (field.contains(low) and field.contains(high)):
         raise InputError(f"{name}: {quote(raw)} spans {format_quantity(low, unit)} to "
                          f"{format_quantity(high, unit)}, outside the range of "
                          f"{field.name}; expected a band {field.range_text()}.")
+    for end in (low, high):
+        _physical(field, end, name, raw)
 
 
 def _distribution(field: Field, entry: Any, nominal: float, name: str
@@ -1208,9 +1214,8 @@ def _distribution(field: Field, entry: Any, nominal: float, name: str
     """(distribution, low, high, sigma) [SI] of one ``[tolerance]`` entry."""
     own = fields_of("tolerance")
     keys = [f.key for f in own]
-    forms = " or ".join(_join(keys) if len(keys) > 1 else keys[0] for keys in
-                        [[f.key for f in own if f.form == form]
-                         for form in dict.fromkeys(f.form for f in own)])
+    forms = _join([" and ".join(f.key for f in own if f.form == form)
+                   for form in dict.fromkeys(f.form for f in own)], "or")
     example = f'e.g. {field.key} = {{ tol = "+/-2 {display_unit(field)}" }}'
     if not isinstance(entry, dict):
         raise InputError(f"{name}: {quote(entry)} is not a distribution; expected a table "
@@ -1221,14 +1226,14 @@ def _distribution(field: Field, entry: Any, nominal: float, name: str
                              f"distribution has {forms}.")
     used = list(dict.fromkeys(f.form for f in own if f.key in entry))
     if len(used) != 1:
-        found = f"; found {_join([k for k in entry])}" if entry else ""
+        found = f"; found {_join(list(entry))}" if entry else ""
         raise InputError(f"{name}: give one distribution, {forms}{found}.")
     form = used[0]
     missing = [f.key for f in own if f.form == form and f.key not in entry]
     if missing:
         raise InputError(f"{name}.{missing[0]}: required key is missing with "
-                         f"{_join([k for k in entry])}; expected {field.noun}, e.g. "
-                         f"{{ low = ..., high = ... }}.")
+                         f"{_join(list(entry))}; a uniform distribution from low to high "
+                         f"needs both, each {field.noun}.")
     if form == "tol":
         low, high, unit = _band(field, entry["tol"], nominal, f"{name}.tol")
         _check_band(field, entry["tol"], low, high, unit, f"{name}.tol")
@@ -1251,12 +1256,9 @@ def _distribution(field: Field, entry: Any, nominal: float, name: str
                     f"{name}.factor")
         return "log-uniform", a * nominal, b * nominal, None
     raw = entry["sigma"]
-    match = _UNIT_OF_EXAMPLE.match(raw) if isinstance(raw, str) else None
-    if match is None:
-        raise InputError(f"{name}.sigma: {quote(raw)} is not a quantity; expected a "
-                         f'standard deviation, e.g. "0.1 {display_unit(field)}".')
-    sigma = _parse(raw, field.kind, f"{name}.sigma") - _parse(
-        f"0 {match.group(1)}".strip(), field.kind, f"{name}.sigma")
+    match = _NUMBER_UNIT.match(raw) if isinstance(raw, str) else None
+    sigma = (_parse(raw, field.kind, f"{name}.sigma") if match is None else
+             _difference(match.group(1), match.group(2), field, f"{name}.sigma"))
     if not sigma > 0:
         raise InputError(f"{name}.sigma: {quote(raw)} is not positive; expected a standard "
                          f"deviation > 0.")
@@ -1267,7 +1269,8 @@ def _distribution(field: Field, entry: Any, nominal: float, name: str
 
 def tolerance_values(data: dict, values: dict[str, Any]
                      ) -> list[tuple[str, str, float, float, float, float | None]]:
-    """The distributions of ``[tolerance]``, in the order written.
+    """The distributions of ``[tolerance]``, section by section in the order each first
+    appears (TOML gathers the dotted keys of a section), in the order written within it.
 
     Parameters
     ----------
@@ -1291,7 +1294,7 @@ def tolerance_values(data: dict, values: dict[str, Any]
                              f'{{ tol = "+/-2 um" }}.')
         for key, entry in table.items():
             field = _tolerance_field(section, key, data)
-            value = values[field.name]
+            value = values.get(field.name)
             if value is None:
                 raise InputError(f"tolerance.{field.name}: the design has no {field.name} "
                                  f"(its [{section}] is absent or does not use the key); "
