@@ -8,7 +8,9 @@ lubricant (:class:`~stabkit.fluids.Oil` or :class:`~stabkit.fluids.Gas`) of a
 ``[bearing]`` in a :class:`BearingSpec`, or the film coefficients of ``[film]``; the point
 mass of ``[rotor]``, or the flexible rotor (:class:`~stabkit.fe.FERotor`) of ``[shaft]`` and
 its ``[[disk]]`` entries with their unbalances and static force; the bush, the support, the
-operating point, the rules and the analysis settings.
+operating point, the rules, the analysis settings and the distributions of ``[tolerance]``
+(:class:`Tolerance`). :meth:`Design.varied` gives the design of one sample of them, read
+again through the same checks, and :meth:`Design.toml` its design file.
 
 Reading a design solves nothing: the oil or gas film of a ``[bearing]``, its static
 equilibrium under ``operating.load`` (or, with ``[shaft]``, under the rotor's mean bearing
@@ -193,9 +195,12 @@ class Tolerance:
     unit: str = ""
 
     def to_dict(self) -> dict:
-        """Plain-Python form (SI units)."""
+        """Plain-Python form (SI units) for strict JSON: an infinite bound is None."""
+        def bound(x: float) -> float | None:
+            return x if math.isfinite(x) else None
+
         return {"field": self.field, "distribution": self.distribution,
-                "nominal": self.nominal, "low": self.low, "high": self.high,
+                "nominal": self.nominal, "low": bound(self.low), "high": bound(self.high),
                 "sigma": self.sigma, "unit": self.unit}
 
 

@@ -7,7 +7,8 @@ source of truth: :func:`field_values` checks a parsed TOML table against it (sec
 keys, forms, types, units and ranges) and converts every field to SI, and
 ``scripts/make_design_reference.py`` writes ``docs/design-file.md`` from it. Checks that
 relate several fields (a clearance below 0.05 D, the nodes of a shaft) and the value
-objects they build are in :mod:`stabkit.design`.
+objects they build are in :mod:`stabkit.design`. :func:`tolerance_values` checks the
+distributions of ``[tolerance]``, whose keys name the fields of the other sections.
 
 Every mistake is answered with one :class:`~stabkit.errors.InputError` whose message is a
 single sentence naming the field as ``section.key``.

@@ -112,6 +112,13 @@ def test_sigma_is_normal_truncated_at_the_fields_range():
     assert (t.sigma, t.low, t.high) == (1e4, -math.inf, math.inf)   # a bare number is SI
 
 
+def test_an_unbounded_side_is_none_in_json():
+    t = one('rotor.mass = { sigma = "0.05 g" }')
+    assert t.to_dict() == {"field": "rotor.mass", "distribution": "normal",
+                           "nominal": t.nominal, "low": 0.0, "high": None,
+                           "sigma": t.sigma, "unit": "g"}
+
+
 def test_entries_keep_their_order_and_the_oil_has_its_own_fields():
     design = toleranced('lubricant.temperature = { tol = "+/-3 degC" }',
                         'operating.load = { tol = "+/-0.5 kN" }',
@@ -260,7 +267,8 @@ UNIFORM = Tolerance("bearing.clearance", "uniform", 10e-6, 8e-6, 12e-6)
 LOG = Tolerance("support.stiffness", "log-uniform", 4e4, 2e4, 1.2e5)
 NORMAL = Tolerance("rotor.mass", "normal", 6.67e-3, 0.0, math.inf, 5e-3)   # cut at 0
 HALF = Tolerance("bearing.groove_position", "normal", 1.0, 0.0, 1.0, 0.1)
-ALL = (UNIFORM, LOG, NORMAL, HALF)
+FREE = Tolerance("film.k_cross", "normal", 7.7e4, -math.inf, math.inf, 1e4)
+ALL = (UNIFORM, LOG, NORMAL, HALF, FREE)
 
 
 def phi(z: np.ndarray) -> np.ndarray:
@@ -282,7 +290,7 @@ def exact_cdf(t: Tolerance):
 @pytest.mark.parametrize("qmc", [False, True])
 def test_draws_are_bitwise_reproducible_for_a_seed(qmc):
     x = draw(ALL, 1000, seed=20261218, qmc=qmc)
-    assert x.shape == (1000, 4) and x.dtype == np.float64
+    assert x.shape == (1000, 5) and x.dtype == np.float64
     assert x.tobytes() == draw(ALL, 1000, seed=20261218, qmc=qmc).tobytes()
     assert not np.array_equal(x, draw(ALL, 1000, seed=20261219, qmc=qmc))
 
@@ -299,15 +307,14 @@ def test_monte_carlo_is_pcg64_through_the_inverse_cdfs():
                                                          for t in ALL])
 def test_draws_follow_the_exact_distribution(qmc, column):
     """Kolmogorov-Smirnov against the closed-form CDF with a fixed seed, at the 1 % level;
-    the same samples against a CDF shifted by 10 % of its spread are rejected."""
+    the same samples against the CDF shifted by 10 % of the band (0.3 sigma for a normal
+    distribution) are rejected."""
     t = ALL[column]
     x = draw(ALL, 2000, seed=11, qmc=qmc)[:, column]
     assert stats.kstest(x, exact_cdf(t)).pvalue > 0.01
-    spread = (min(t.high, t.nominal + 3 * (t.sigma or 0)) - max(t.low, 0.0)
-              if t.sigma else t.high - t.low)
-    shifted = exact_cdf(dataclasses.replace(
-        t, nominal=t.nominal + 0.1 * spread, low=t.low + 0.1 * spread,
-        high=t.high + 0.1 * spread))
+    shift = 0.3 * t.sigma if t.sigma else 0.1 * (t.high - t.low)
+    shifted = exact_cdf(dataclasses.replace(t, nominal=t.nominal + shift,
+                                            low=t.low + shift, high=t.high + shift))
     assert stats.kstest(x, shifted).pvalue < 1e-6
 
 
