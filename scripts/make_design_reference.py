@@ -23,6 +23,7 @@ EXAMPLES = [(ROOT / "stabkit" / "examples" / name, title) for name, title in (
     ("oil_two_axial_groove.toml", "Complete example: an oil bearing under load"),
     ("spindle_film_given.toml", "Complete example: film coefficients given"),
     ("viana2022.toml", "Complete example: a flexible rotor with a nonlinear check"),
+    ("spindle_tolerance.toml", "Complete example: the tolerances of a tolerance study"),
 )]
 
 #: The [tolerance] of the docs, for the bundled spindle (stabkit/examples/spindle.toml);

@@ -142,6 +142,17 @@ def test_the_documented_example_reads():
         "lubricant.temperature", "rotor.mass"]
 
 
+def test_the_bundled_tolerance_example():
+    design = load_design(bundled_example("spindle_tolerance"))
+    clearance, stiffness = design.tolerances
+    assert (clearance.field, clearance.distribution, clearance.low, clearance.high) == (
+        "bearing.clearance", "uniform", approx(8e-6), approx(12e-6))
+    assert (stiffness.field, stiffness.distribution, stiffness.low, stiffness.high) == (
+        "support.stiffness", "log-uniform", approx(2e4), approx(1.2e5))
+    nominal = load_design(bundled_example("spindle"))
+    assert comparable(design.varied({}))["bearing"] == comparable(nominal)["bearing"]
+
+
 def test_the_schema_examples_of_tolerance_are_valid():
     """The examples of the [tolerance] keys read against the fields they are written for."""
     oil = OIL.replace('iso_vg = 32                 # 32 cSt at 40 degC (ISO 3448)\n'
@@ -403,7 +414,7 @@ def test_varied_and_toml_reproduce_every_sample_exactly():
 
 
 @pytest.mark.parametrize("name", ["spindle", "spindle_film_given", "oil_two_axial_groove",
-                                  "viana2022", "lobed_elliptical"])
+                                  "viana2022", "lobed_elliptical", "spindle_tolerance"])
 def test_toml_of_a_design_file_reads_back_to_the_same_design(name):
     design = load_design(bundled_example(name))
     again = parse_design(design.toml())

@@ -13,7 +13,7 @@ __all__ = ["bundled_example"]
 def bundled_example(name: str = "spindle") -> Path:
     """Path of a design bundled in ``stabkit/examples`` (``spindle``, ``spindle_film_given``,
     ``rule_violation``, ``invalid``, ``oil_two_axial_groove``, ``lobed_elliptical``,
-    ``viana2022``).
+    ``viana2022``, ``spindle_tolerance``).
 
     Raises
     ------
