@@ -273,7 +273,8 @@ class Design:
     nonlinear : NonlinearCheckSettings or None
         The runs of ``[nonlinear_check]``; None when it is not asked for.
     tolerances : tuple of Tolerance
-        The distributions of ``[tolerance]``, in the order written; empty without one.
+        The distributions of ``[tolerance]``, section by section as TOML gathers its
+        dotted keys, in the order written within each; empty without one.
     file_table : dict or None
         The design file's TOML table as read, from which :meth:`varied` and :meth:`toml`
         work; None for a design built in Python. A design changed with
