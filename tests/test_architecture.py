@@ -29,7 +29,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("models", ("models", "models.*")),
     ("analysis", ("stability", "maps", "campbell", "speed", "threshold", "rules",
                   "optimize", "support_advice", "rigid_modes", "fe_modes", "fe_films",
-                  "flexible", "transient", "spectrum", "nonlinear_check")),
+                  "flexible", "transient", "spectrum", "nonlinear_check", "tolerance_stats")),
     ("study", ("study",)),
     ("examples and validation", ("examples", "examples.*", "validation", "validation.*")),
     ("outputs", ("report", "commands", "cli")),
