@@ -640,14 +640,14 @@ class ToleranceSummary:
         rho = np.array([np.nan_to_num(s.rho) for s in sens])
         colours = ["0.2" if s.significant else "0.8" for s in sens]
         ax.barh(y, rho, color=colours, edgecolor="k", lw=0.6)
-        for yi, s, r in zip(y, sens, rho):
+        for yi, s, r in zip(y, sens, rho):       # the value on the other side of zero
             text = s.note or f"{s.rho:+.2f} (p = {s.p_value:.1g})"
-            ax.annotate(text, (r, yi), xytext=(4 if r >= 0 else -4, 0),
+            ax.annotate(text, (0.0, yi), xytext=(-4 if r >= 0 else 4, 0),
                         textcoords="offset points", va="center", fontsize=7,
-                        ha="left" if r >= 0 else "right")
+                        ha="right" if r >= 0 else "left")
         ax.set_yticks(y, [f"{s.input} [{s.unit}]" if s.unit else s.input for s in sens])
         ax.axvline(0, color="k", lw=0.8)
-        ax.set_xlim(-1.3, 1.3)
+        ax.set_xlim(-1.05, 1.05)
         words = "least-stable damping ratio" if outcome == "damping_ratio" else "onset speed"
         ax.set_xlabel(f"Spearman rank correlation with the {words} [-]")
         level = sens[0].level if sens else (1 - self.confidence)
