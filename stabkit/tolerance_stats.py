@@ -722,7 +722,8 @@ def summarise(values, names: Sequence[str], units: Sequence[str], onset_speed,
     Raises
     ------
     InputError
-        On arrays of the wrong shape, or a sample with a NaN outcome and no reason.
+        On arrays of the wrong shape, an input that is not finite, a nominal outcome that
+        is not a number, or a sample with a NaN outcome and no reason.
 
     Examples
     --------
@@ -743,6 +744,12 @@ def summarise(values, names: Sequence[str], units: Sequence[str], onset_speed,
         raise InputError(f"values must be (samples, inputs) with a name and a unit per "
                          f"input, got shape {x.shape}, {len(names)} names, {len(units)} "
                          f"units.")
+    if not np.all(np.isfinite(x)):
+        raise InputError("values: every sampled input must be a finite number.")
+    if np.isnan(nominal_onset_speed) or not np.isfinite(nominal_damping_ratio):
+        raise InputError(f"the nominal design's onset speed ({nominal_onset_speed}) and "
+                         f"damping ratio ({nominal_damping_ratio}) must be numbers (the "
+                         f"onset inf when it is stable over the range).")
     n = x.shape[0]
     onset = _as_vector("onset_speed", onset_speed, n)
     zeta = _as_vector("damping_ratio", damping_ratio, n)

@@ -185,6 +185,15 @@ def test_a_nan_outcome_without_its_reason_is_refused():
         summarise(x, ["a", "b"], ["", ""], onset, zeta, 1100.0, np.inf, 0.05, rules, reasons)
 
 
+def test_inputs_and_nominal_must_be_numbers():
+    x, zeta, onset, reasons, rules = synthetic()
+    with pytest.raises(InputError, match="nominal"):
+        summarise(x, ["a", "b"], ["", ""], onset, zeta, 1100.0, np.nan, 0.05, rules, reasons)
+    x[0, 1] = np.nan
+    with pytest.raises(InputError, match="finite"):
+        summarise(x, ["a", "b"], ["", ""], onset, zeta, 1100.0, np.inf, 0.05, rules, reasons)
+
+
 def test_distributions_and_worst_samples():
     x, zeta, onset, reasons, rules = synthetic()
     s = summarise(x, ["a", "b"], ["um", "-"], onset, zeta, 1100.0, 1030.0, 0.05, rules,
