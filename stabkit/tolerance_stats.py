@@ -37,6 +37,7 @@ from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .errors import InputError
 from .textout import strict_data
@@ -279,7 +280,7 @@ class Distribution:
                 "nominal": self.nominal * scale}
 
 
-def distribution(quantity: str, values, nominal: float) -> Distribution:
+def distribution(quantity: str, values: ArrayLike, nominal: float) -> Distribution:
     """The :class:`Distribution` of ``values`` (finite, one per sample).
 
     Examples
@@ -358,8 +359,8 @@ class Sensitivity:
                 "significant": self.significant, "note": self.note}
 
 
-def rank_sensitivity(values, names: Sequence[str], units: Sequence[str], outcome,
-                     outcome_name: str, confidence: float = CONFIDENCE
+def rank_sensitivity(values: ArrayLike, names: Sequence[str], units: Sequence[str],
+                     outcome: ArrayLike, outcome_name: str, confidence: float = CONFIDENCE
                      ) -> tuple[Sensitivity, ...]:
     """The rank correlation of every input (column of ``values``) with ``outcome``.
 
@@ -393,8 +394,11 @@ def rank_sensitivity(values, names: Sequence[str], units: Sequence[str], outcome
     """
     from scipy.stats import spearmanr
 
-    x = np.asarray(values, dtype=float).reshape(len(outcome), len(names))
     y = np.asarray(outcome, dtype=float)
+    x = np.asarray(values, dtype=float)
+    if y.ndim != 1 or x.shape != (y.size, len(names)) or len(units) != len(names):
+        raise InputError(f"values must be (samples, inputs) = ({y.size}, {len(names)}) with "
+                         f"a unit per input, got shape {x.shape} and {len(units)} units.")
     level = (1.0 - confidence) / max(len(names), 1)
     out = []
     for j, (name, unit) in enumerate(zip(names, units)):
@@ -414,7 +418,7 @@ def rank_sensitivity(values, names: Sequence[str], units: Sequence[str], outcome
     return tuple(out)
 
 
-def _as_vector(name: str, value, n: int) -> np.ndarray:
+def _as_vector(name: str, value: ArrayLike, n: int) -> np.ndarray:
     v = np.asarray(value, dtype=float)
     if v.shape != (n,):
         raise InputError(f"{name} must have one value per sample ({n}), got shape "
@@ -463,7 +467,16 @@ class ToleranceSummary:
 
     Examples
     --------
-    See :func:`summarise`.
+    Twelve samples of a damping that rises with the input; none whirls:
+
+    >>> from stabkit.tolerance_stats import summarise
+    >>> c = np.linspace(2.0, 4.0, 12)
+    >>> s = summarise(c[:, None], ["c_ii"], ["N s/m"], np.full(12, np.inf), 0.01 * c,
+    ...               top_speed=2000.0, nominal_onset_speed=np.inf, nominal_damping_ratio=0.03)
+    >>> s.instability.count, round(s.instability.interval[1], 4), s.sensitivity[0].rho
+    (0, 0.2646, 1.0)
+    >>> s.to_dict()["onset_speed_rpm"]["P50"] is None
+    True
     """
 
     names: tuple[str, ...]
@@ -680,8 +693,8 @@ class ToleranceSummary:
         return ax
 
 
-def summarise(values, names: Sequence[str], units: Sequence[str], onset_speed,
-              damping_ratio, top_speed: float, nominal_onset_speed: float,
+def summarise(values: ArrayLike, names: Sequence[str], units: Sequence[str],
+              onset_speed: ArrayLike, damping_ratio: ArrayLike, top_speed: float, nominal_onset_speed: float,
               nominal_damping_ratio: float, rules_failed: Mapping[str, Sequence[bool]]
               | None = None, failure: Sequence[str | None] | None = None, *,
               nominal_rules_failed: Mapping[str, bool] | None = None,
@@ -724,6 +737,14 @@ def summarise(values, names: Sequence[str], units: Sequence[str], onset_speed,
     InputError
         On arrays of the wrong shape, an input that is not finite, a nominal outcome that
         is not a number, or a sample with a NaN outcome and no reason.
+
+    Notes
+    -----
+    Each probability has two intervals at ``confidence``; Clopper-Pearson's is the default
+    (:data:`INTERVAL_NOTE`): it is exact, never covering less than the confidence, which
+    a bound on a rare event (1 in 1,000) needs, and Wilson's shorter one is given beside
+    it. The sensitivities are Spearman rank correlations with their p-values
+    (:class:`Sensitivity`: monotone effects only).
 
     Examples
     --------
