@@ -84,6 +84,24 @@ def test_wilson_bounds_are_the_roots_of_its_quadratic(count, n):
     assert wilson(count, n) == pytest.approx(tuple(roots), abs=1e-12)
 
 
+def coverage(interval, n: int, p: float) -> float:
+    """The probability that ``interval`` of X ~ Bin(n, p) contains p, summed exactly."""
+    k = np.arange(n + 1)
+    inside = [lo <= p <= hi for lo, hi in (interval(int(i), n) for i in k)]
+    return float(np.sum(binom.pmf(k, n, p) * np.array(inside)))
+
+
+def test_coverage_of_the_intervals():
+    """What the docs claim of the two intervals (Brown, Cai and DasGupta 2001): the
+    Clopper-Pearson interval covers p with probability at least 95 % for every p; Wilson's
+    covers close to 95 % on average but less for some p."""
+    n, ps = 50, np.linspace(0.01, 0.99, 99)
+    cp = [coverage(clopper_pearson, n, p) for p in ps]
+    wi = [coverage(wilson, n, p) for p in ps]
+    assert min(cp) >= 0.95
+    assert min(wi) < 0.95 and abs(np.mean(wi) - 0.95) < abs(np.mean(cp) - 0.95)
+
+
 def test_intervals_are_refused_for_impossible_counts():
     for count, n in ((3, 2), (-1, 5), (1.5, 4)):
         with pytest.raises(InputError):
@@ -173,6 +191,7 @@ def test_summary_counts_failed_samples_with_their_reasons():
     text = "\n".join(s.lines())
     assert "3 failed" in text and "2 x film did not converge (samples 7, 19)" in text
     assert "over the 197 that solved" in text
+    assert "instability below 10,504 rpm" in text        # 1100 rad/s = 10,504 rpm
     d = s.to_dict()
     assert d["failed"] == 3 and {f["reason"]: f["count"] for f in d["failures"]} == \
         {"film did not converge": 2, "bush contact": 1}
