@@ -40,7 +40,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .errors import InputError
-from .textout import strict_data
+from .textout import clean_text, strict_data
 
 __all__ = ["CONFIDENCE", "DEFAULT_INTERVAL", "INTERVAL_NOTE", "PERCENTILES",
            "MIN_RANK_SAMPLES", "clopper_pearson", "wilson", "Proportion", "proportion",
@@ -528,14 +528,15 @@ class ToleranceSummary:
         return tuple(s for s in self.sensitivity if s.outcome == outcome)
 
     def lines(self) -> list[str]:
-        """The summary as text lines (speeds in rpm)."""
+        """The summary as text lines (speeds in rpm; the failure reasons with their control
+        characters made visible, :func:`stabkit.textout.clean_text`)."""
         rpm = _RPM
         out = [f"tolerance study: {self.samples:,} samples, {self.solved:,} solved, "
                f"{self.failed:,} failed; probabilities and percentiles over the "
                f"{self.solved:,} that solved"]
         for reason, idx in self.failures.items():
             shown = ", ".join(str(i) for i in idx[:10]) + (", ..." if len(idx) > 10 else "")
-            out.append(f"  failed: {len(idx)} x {reason} (samples {shown})")
+            out.append(f"  failed: {len(idx)} x {clean_text(reason)} (samples {shown})")
         out.append(f"probability of instability below {self.top_speed * rpm:,.0f} rpm: "
                    f"{self.instability.text()}")
         for rule, p in self.rules.items():
