@@ -10,6 +10,11 @@
     stabkit threshold [DESIGN] [-o DIR] onset speed, whirl frequency, critical mode, margin;
                                         writes campbell.png and root_locus.png; exit 0 when
                                         stable at the design speed, 1 when not
+    stabkit tolerance [DESIGN] [-n N] [--seed S] [--qmc] [--scheduler ADDRESS | --workers K]
+                      [-o DIR]          tolerance study of the design's [tolerance] on Dask:
+                                        probability of whirl below the top speed, rules,
+                                        percentiles, sensitivities; exit 0 when no sample
+                                        whirls below the top speed, 1 when one does
     stabkit --quiet ...                 no progress bars
     stabkit --debug ...                 an error ends with its traceback, not one line
 
@@ -69,7 +74,7 @@ def _check_output(command: str, output: str | None) -> None:
     if not output:
         raise InputError("option -o: an empty path was given.")
     path = Path(output)
-    if command in ("report", "threshold"):
+    if command in ("report", "threshold", "tolerance"):
         if path.exists() and not path.is_dir():
             raise InputError(f"{where}: is a file, not a folder.")
         if command == "threshold" and not path.is_dir():
@@ -130,6 +135,25 @@ def _parser() -> argparse.ArgumentParser:
     o.add_argument("-o", "--output", help="image of the design path on the iso-damping map "
                    "(.png, .pdf, .svg)")
     o.add_argument("--json", action="store_true", help="print the result as JSON")
+    tl = sub.add_parser("tolerance", help="tolerance study: the probability that a built "
+                        "rotor whirls, from the design's [tolerance] (samples run on Dask)")
+    tl.add_argument("design", nargs="?", help=help_design)
+    tl.add_argument("-n", "--samples", type=int, default=200, help="number of samples "
+                    "(default 200)")
+    tl.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0): "
+                    "the same seed gives the same samples and results")
+    tl.add_argument("--qmc", action="store_true", help="scrambled Sobol points instead of "
+                    "plain Monte Carlo")
+    where = tl.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help="address of a running Dask scheduler "
+                       "(tcp://host:port; default $STABKIT_SCHEDULER, else a local cluster)")
+    where.add_argument("--workers", type=int, help="worker processes of the local cluster "
+                       "(default the core count; 0 runs in this process)")
+    tl.add_argument("-o", "--output", default="tolerance", help="folder for samples.csv, "
+                    "summary.json, tornado.png, damping.png and worst-*.toml, created when "
+                    "its parent exists; its chunks/ keeps the finished samples, from which "
+                    "the same command resumes (default: ./tolerance)")
+    tl.add_argument("--json", action="store_true", help="print the summary as JSON")
     r = sub.add_parser("report", help="write the stability-threshold report (HTML and JSON)")
     r.add_argument("design", nargs="?", help=help_design)
     r.add_argument("-o", "--output", default="report", help="folder for report.html and "

@@ -146,6 +146,40 @@ def _report(study: Study, folder: Path) -> int:
     return 0 if report.data["check"]["passed"] else 1
 
 
+def _tolerance(study: Study, args: argparse.Namespace) -> int:
+    """The tolerance study of the design: its summary printed, its samples, figures and
+    worst samples written into the output folder."""
+    from .parallel import Engine
+    from .tolerance import tolerance_study
+
+    import matplotlib
+    matplotlib.use("Agg")
+    folder = Path(args.output)
+    engine = Engine(scheduler=args.scheduler, workers=args.workers)
+    folder.mkdir(exist_ok=True)
+    result = tolerance_study(study.design, args.samples, args.seed, args.qmc, engine,
+                             folder=folder / "chunks")
+    written = [result.write_csv(folder / "samples.csv"),
+               *result.write_worst(folder, min(5, result.summary.solved))]
+    for name, ax in (("tornado.png", result.plot()),
+                     ("damping.png", result.summary.plot_distribution())):
+        ax.figure.suptitle(clean_text(study.design.name), fontsize=9, parse_math=False,
+                           y=1.0, va="bottom")
+        written.append(save_figure(ax.figure, folder / name, dpi=130, bbox_inches="tight"))
+    summary = folder / "summary.json"
+    with replacing(summary) as (tmp,):
+        Path(tmp).write_text(strict_json(result.to_dict()) + "\n", encoding="utf-8")
+    written.append(summary)
+    if args.json:
+        print(strict_json({**result.to_dict(), "files": [str(p) for p in written]}))
+    else:
+        print(f"design: {clean_text(study.design.name)}")
+        for line in result.lines():
+            print(f"  {line}")
+        print(f"wrote {', '.join(str(p) for p in written)}")
+    return 0 if result.summary.instability.count == 0 else 1
+
+
 def _threshold(study: Study, folder: Path, as_json: bool) -> int:
     design = study.design
     study.point         # a load the film cannot carry is refused first, as by check
@@ -215,6 +249,8 @@ def run_command(args: argparse.Namespace, study: Study) -> int:
         return _report(study, Path(args.output))
     if args.command == "optimize":
         return _optimize(study, args)
+    if args.command == "tolerance":
+        return _tolerance(study, args)
     modes = study.modes()
     if study.flexible:
         return _flexible_modes(study, modes.flexible.modes, args.json)

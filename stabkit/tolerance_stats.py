@@ -156,7 +156,10 @@ def wilson(count: int, n: int, confidence: float = CONFIDENCE) -> tuple[float, f
     denom = 1 + z * z / n
     centre = (p + z * z / (2 * n)) / denom
     half = z / denom * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return float(max(0.0, centre - half)), float(min(1.0, centre + half))
+    # at 0 of n (n of n) the lower (upper) bound is 0 (1) exactly: centre and half agree
+    lo = 0.0 if count == 0 else float(max(0.0, centre - half))
+    hi = 1.0 if count == n else float(min(1.0, centre + half))
+    return lo, hi
 
 
 @dataclass(frozen=True)

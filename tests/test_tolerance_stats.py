@@ -344,3 +344,10 @@ def test_probability_of_instability_of_an_exact_case():
     assert by["damping_ratio", "film.c_direct"].significant
     assert not by["damping_ratio", "unrelated"].significant
     assert by["onset_speed", "film.c_direct"].rho == pytest.approx(1.0)
+
+
+def test_wilson_bounds_are_exact_at_none_and_all():
+    """At 0 of n the Wilson interval starts at 0 exactly, at n of n it ends at 1 (the
+    closed form's centre and half-width agree there; rounding must not show 3e-17)."""
+    for n in (1, 12, 16, 1000):
+        assert wilson(0, n)[0] == 0.0 and wilson(n, n)[1] == 1.0
