@@ -3,26 +3,14 @@ scheduler and a worker started as separate processes and reached by address, giv
 same results as the chunks run in this process, bit for bit; a run resumes from the chunks
 kept in its folder."""
 
-import subprocess
-import sys
-import time
-
-import json
-import os
 import pickle
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from dask_processes import scheduler_and_worker
 from stabkit.errors import InputError
 from stabkit.parallel import Chunk, Engine
-
-# the scheduler and the workers import the chunks' function, as they import stabkit's own:
-# a cluster needs the software of the client (here this folder on their path)
-HERE = Path(__file__).resolve().parent
-CLUSTER_ENV = {**os.environ, "PYTHONPATH": os.pathsep.join(
-    [str(HERE), *filter(None, [os.environ.get("PYTHONPATH")])])}
 
 
 def draws(seed: int, indices: np.ndarray) -> np.ndarray:
@@ -54,33 +42,11 @@ def test_a_local_cluster_of_two_workers_gives_the_serial_results(serial):
 
 def test_a_scheduler_and_a_worker_reached_by_address_give_the_serial_results(serial,
                                                                               tmp_path):
-    file = tmp_path / "scheduler.json"
-    scheduler = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler",
-                                  "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                                  "--scheduler-file", str(file)],
-                                 env=CLUSTER_ENV, stdout=subprocess.DEVNULL,
-                                 stderr=subprocess.DEVNULL)
-    worker = None
-    try:
-        for _ in range(200):
-            if file.exists() and file.stat().st_size:
-                break
-            time.sleep(0.05)
-        address = json.loads(file.read_text())["address"]
-        worker = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker",
-                                   address, "--nworkers", "1", "--nthreads", "1",
-                                   "--no-dashboard"],
-                                  env=CLUSTER_ENV, stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.DEVNULL)
+    with scheduler_and_worker(tmp_path) as address:
         with Engine(scheduler=address) as engine:
             engine.wait_for_workers(1, timeout=30)
             assert engine.describe() == f"the Dask cluster at {address}"
             results = engine.map(draws, CHUNKS)
-    finally:
-        for p in (worker, scheduler):
-            if p is not None:
-                p.terminate()
-                p.wait(timeout=30)
     for a, b in zip(serial, results, strict=True):
         assert a.tobytes() == b.tobytes()
 

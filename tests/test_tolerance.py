@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from dask_processes import scheduler_and_worker
 from stabkit.cli import main
 from stabkit.design import parse_design
 from stabkit.errors import InputError
@@ -51,6 +52,16 @@ def test_a_local_cluster_gives_the_serial_samples_and_outcomes(design, serial):
     assert all(same(a, b) for a, b in zip(serial.outcomes, cluster.outcomes, strict=True))
     assert cluster.to_dict()["instability_below_top_speed"] == \
         serial.to_dict()["instability_below_top_speed"]
+
+
+def test_a_cluster_reached_by_address_gives_the_serial_samples_and_outcomes(design, serial,
+                                                                           tmp_path):
+    with scheduler_and_worker(tmp_path) as address:
+        engine = Engine(scheduler=address)
+        remote = tolerance_study(design, 6, seed=3, engine=engine, chunk_size=2)
+    assert remote.engine == f"the Dask cluster at {address}"
+    assert remote.values.tobytes() == serial.values.tobytes()
+    assert all(same(a, b) for a, b in zip(serial.outcomes, remote.outcomes, strict=True))
 
 
 def test_each_outcome_is_that_of_its_sample_design(design, serial):
