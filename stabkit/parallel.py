@@ -111,7 +111,7 @@ class Engine:
                                  "on this machine.") from None
         else:
             self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
-                                         processes=True, dashboard_address=None)
+                                         processes=True, dashboard_address=":0")  # a free port
             self._client = Client(self._cluster)
         return self
 
