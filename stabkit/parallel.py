@@ -34,10 +34,18 @@ from .errors import InputError
 from .files import replacing
 from .progress import counter
 
-__all__ = ["Chunk", "Engine", "SCHEDULER_VARIABLE"]
+__all__ = ["Chunk", "Engine", "SCHEDULER_VARIABLE", "WORKER_ENVIRONMENT"]
 
 SCHEDULER_VARIABLE = "STABKIT_SCHEDULER"
 """Environment variable with the address of a Dask scheduler to use by default."""
+
+WORKER_ENVIRONMENT = {"MALLOC_TRIM_THRESHOLD_": str(2 ** 27)}
+"""Environment of the embedded cluster's workers, beside Dask's own (one BLAS thread): freed
+memory is kept up to 128 MiB instead of Dask's 64 KiB. A sample allocates and frees its film
+matrices thousands of times, and handing each back to the system made the bundled spindle's
+samples 40 % slower in a worker (measured, the work of 200 samples: 54 s in a worker against
+38 s in this process; 43 to 47 s with this setting). It applies to the embedded cluster;
+workers started by the user take theirs from ``dask worker``'s configuration."""
 
 
 @dataclass(frozen=True)
@@ -98,6 +106,7 @@ class Engine:
     def __enter__(self) -> "Engine":
         if self.serial:
             return self
+        import dask
         from distributed import Client, LocalCluster
 
         if self.scheduler:
@@ -110,8 +119,12 @@ class Engine:
                                  "`dask worker ADDRESS`, or leave the address out to run "
                                  "on this machine.") from None
         else:
-            self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
-                                         processes=True, dashboard_address=":0")  # a free port
+            spawn = {**dask.config.get("distributed.nanny.pre-spawn-environ"),
+                     **WORKER_ENVIRONMENT}      # read by the C library as a worker starts
+            with dask.config.set({"distributed.nanny.pre-spawn-environ": spawn}):
+                self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
+                                             processes=True, dashboard_address=":0")
+
             self._client = Client(self._cluster)
         return self
 
