@@ -15,6 +15,10 @@
                                         probability of whirl below the top speed, rules,
                                         percentiles, sensitivities; exit 0 when no sample
                                         whirls below the top speed, 1 when one does
+    stabkit sweep [DESIGN] --vary section.key=start:stop:count[:log] ... [--lhs N]
+                  [--scheduler ADDRESS | --workers K] [-o DIR]
+                                        onset, damping and rules over a grid (or a Latin
+                                        hypercube) of design fields; a map where two vary
     stabkit --quiet ...                 no progress bars
     stabkit --debug ...                 an error ends with its traceback, not one line
 
@@ -74,7 +78,7 @@ def _check_output(command: str, output: str | None) -> None:
     if not output:
         raise InputError("option -o: an empty path was given.")
     path = Path(output)
-    if command in ("report", "threshold", "tolerance"):
+    if command in ("report", "threshold", "tolerance", "sweep"):
         if path.exists() and not path.is_dir():
             raise InputError(f"{where}: is a file, not a folder.")
         if command == "threshold" and not path.is_dir():
@@ -154,6 +158,23 @@ def _parser() -> argparse.ArgumentParser:
                     "its parent exists; its chunks/ keeps the finished samples, from which "
                     "the same command resumes (default: ./tolerance)")
     tl.add_argument("--json", action="store_true", help="print the summary as JSON")
+    sw = sub.add_parser("sweep", help="onset speed, damping and design rules over a grid of "
+                        "design fields (samples run on Dask)")
+    sw.add_argument("design", nargs="?", help=help_design)
+    sw.add_argument("--vary", action="append", default=[], metavar="FIELD=START:STOP:COUNT",
+                    help="a field and its values in its design-file unit, e.g. "
+                    "support.stiffness=0.02:0.5:20 (N/um); add :log for log spacing; "
+                    "repeat for more fields")
+    sw.add_argument("--lhs", type=int, help="a Latin hypercube of this many points over the "
+                    "fields' ranges instead of the full grid")
+    sw.add_argument("--seed", type=int, default=0, help="seed of the Latin hypercube")
+    where = sw.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", help="address of a running Dask scheduler")
+    where.add_argument("--workers", type=int, help="worker processes of the local cluster "
+                       "(0 runs in this process)")
+    sw.add_argument("-o", "--output", default="sweep", help="folder for sweep.csv (and "
+                    "map.png where two fields vary on a grid), created when its parent "
+                    "exists (default: ./sweep)")
     r = sub.add_parser("report", help="write the stability-threshold report (HTML and JSON)")
     r.add_argument("design", nargs="?", help=help_design)
     r.add_argument("-o", "--output", default="report", help="folder for report.html and "

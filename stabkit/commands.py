@@ -180,6 +180,31 @@ def _tolerance(study: Study, args: argparse.Namespace) -> int:
     return 0 if result.summary.instability.count == 0 else 1
 
 
+def _sweep(study: Study, args: argparse.Namespace) -> int:
+    """A sweep of design fields: its table (and map) written, its summary printed."""
+    from .parallel import Engine
+    from .sweep import sweep, varied_field
+
+    import matplotlib
+    matplotlib.use("Agg")
+    fields = [varied_field(text) for text in args.vary]
+    engine = Engine(scheduler=args.scheduler, workers=args.workers)
+    result = sweep(study.design, fields, args.lhs, args.seed, engine)
+    folder = Path(args.output)
+    folder.mkdir(exist_ok=True)
+    written = [result.write_csv(folder / "sweep.csv")]
+    if len(fields) == 2 and args.lhs is None:
+        ax = result.plot()
+        ax.figure.suptitle(clean_text(study.design.name), fontsize=9, parse_math=False)
+        written.append(save_figure(ax.figure, folder / "map.png", dpi=130,
+                                   bbox_inches="tight"))
+    print(f"design: {clean_text(study.design.name)}")
+    for line in result.lines():
+        print(f"  {line}")
+    print(f"wrote {', '.join(str(p) for p in written)}")
+    return 0
+
+
 def _threshold(study: Study, folder: Path, as_json: bool) -> int:
     design = study.design
     study.point         # a load the film cannot carry is refused first, as by check
@@ -251,6 +276,8 @@ def run_command(args: argparse.Namespace, study: Study) -> int:
         return _optimize(study, args)
     if args.command == "tolerance":
         return _tolerance(study, args)
+    if args.command == "sweep":
+        return _sweep(study, args)
     modes = study.modes()
     if study.flexible:
         return _flexible_modes(study, modes.flexible.modes, args.json)

@@ -31,7 +31,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
                   "optimize", "support_advice", "rigid_modes", "fe_modes", "fe_films",
                   "flexible", "transient", "spectrum", "nonlinear_check", "tolerance_stats")),
     ("study", ("study",)),
-    ("sampled studies", ("tolerance",)),
+    ("sampled studies", ("tolerance", "sweep")),
     ("examples and validation", ("examples", "examples.*", "validation", "validation.*")),
     ("outputs", ("report", "commands", "cli")),
 )
