@@ -491,7 +491,7 @@ class Study:
             of each gas film).
         """
         d = self.design
-        speed_range = speed_range or d.speed_range
+        speed_range = speed_range or self.speed_range
         with self._search_errors():
             if self.flexible:
                 return flexible_stability(self.flexible_system, d.speed, speed_range, points,

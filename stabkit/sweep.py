@@ -108,9 +108,11 @@ class Sweep:
     @property
     def shown_points(self) -> np.ndarray:
         """:attr:`points` in the fields' display units."""
-        return np.column_stack([np.interp(self.points[:, j], v.values, v.shown)
-                                if np.all(np.diff(v.values) > 0) else self.points[:, j]
-                                for j, v in enumerate(self.fields)])
+        columns = []
+        for j, v in enumerate(self.fields):        # unit conversions are affine: exact
+            order = np.argsort(v.values)
+            columns.append(np.interp(self.points[:, j], v.values[order], v.shown[order]))
+        return np.column_stack(columns)
 
     def best(self) -> int:
         """Index of the point with the largest least-stable damping ratio."""

@@ -76,3 +76,11 @@ def test_the_command_writes_the_table_and_the_map(design, tmp_path, capsys):
     assert "4 points (full factorial)" in capsys.readouterr().out
     assert (out / "sweep.csv").read_text().count("\n") == 5
     assert (out / "map.png").stat().st_size > 0
+
+
+def test_points_are_shown_in_the_fields_units_whichever_way_they_run(design):
+    """A range given downwards (and a temperature-like offset unit would be the same: the
+    conversion is affine) shows the values as given, not in SI."""
+    fields = [varied_field("support.stiffness=0.2:0.04:2")]
+    s = sweep(design, fields, engine=Engine(workers=0))
+    np.testing.assert_allclose(s.shown_points[:, 0], [0.2, 0.04])
